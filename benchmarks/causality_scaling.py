@@ -1,6 +1,6 @@
 """How the causality procedure scales: chains of 100, 1,000 and 10,000 bonds.
 
-The graphs are chains of mass-spring-damper cells (``bondgraph_teach.examples.msd_chain``,
+The graphs are chains of mass-spring-damper cells (``bondgraph_teach.teaching.examples.msd_chain``,
 six bonds a cell, a base-velocity flow source). For each size the script prints the best
 of a few runs of ``assign_causality`` (trace included), the time per bond, and the ratio of
 the time per bond to that of the smallest chain: a linear procedure keeps the ratio near 1
@@ -17,7 +17,7 @@ import argparse
 import time
 
 from bondgraph_teach.causality import assign_causality
-from bondgraph_teach.examples import msd_chain
+from bondgraph_teach.teaching.examples import msd_chain
 
 BONDS = (100, 1_000, 10_000)
 TARGET_10K = 1.0  # seconds for 10,000 bonds: "well under a second"

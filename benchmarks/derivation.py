@@ -1,6 +1,6 @@
 """Time of the state-equation derivation on chains of N mass-spring-damper cells.
 
-The chain (``bondgraph_teach.examples.msd_chain(N)``: 2N states, a base-velocity flow
+The chain (``bondgraph_teach.teaching.examples.msd_chain(N)``: 2N states, a base-velocity flow
 source) is derived for N = 7, 50 and 200:
 
 * **cold**: the first ``state_equations(g)`` + ``A`` + ``B`` in a fresh interpreter, after
@@ -42,7 +42,7 @@ OURS = textwrap.dedent("""
     if sys.argv[2:] == ["preload"]:
         import sympy.tensor.tensor  # what SymPy imports lazily in the first Add
     from bondgraph_teach.equations import state_equations
-    from bondgraph_teach.examples import msd_chain
+    from bondgraph_teach.teaching.examples import msd_chain
     imported = time.perf_counter() - t0
 
     def derive(n):
@@ -129,7 +129,7 @@ def same_equations(ours: dict, theirs: dict) -> bool:
     """Both right-hand sides, parsed with plain symbols, agree state by state."""
     import sympy as sp
 
-    from bondgraph_teach.elements import parse_expr
+    from bondgraph_teach.core.elements import parse_expr
 
     def plain(e):
         return e.xreplace({s: sp.Symbol(s.name) for s in e.free_symbols})

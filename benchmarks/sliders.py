@@ -1,6 +1,6 @@
 """Time per slider move of every ride chapter, without a display.
 
-For each chapter's slider figure (:mod:`bondgraph_teach.vehicles.ride_explorers`) this calls
+For each chapter's slider figure (:mod:`bondgraph_teach.views.ride_explorers`) this calls
 ``update(handles, **values)`` for slider settings spread over the ranges and prints the time
 per update: the recomputation of the model and the moving of the artists, which is what the
 chapter's code does when a slider moves. It also prints the time to render the figure to the
@@ -33,8 +33,8 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from bondgraph_teach.vehicles.ride_explorers import EXPLORERS  # noqa: E402
-from bondgraph_teach.widgets import figure_png  # noqa: E402
+from bondgraph_teach.views.ride_explorers import EXPLORERS  # noqa: E402
+from bondgraph_teach.views.widgets import figure_png  # noqa: E402
 
 
 def measure(name: str, repeat: int) -> dict:

@@ -22,7 +22,7 @@ if "--threads" not in sys.argv:
 import numpy as np  # noqa: E402
 
 t_import = time.perf_counter()
-import bondgraph_teach.linear  # noqa: E402, F401  (scipy.signal: a one-off import cost)
+import bondgraph_teach.analysis.linear  # noqa: E402, F401  (scipy.signal: a one-off import cost)
 
 t_import = time.perf_counter() - t_import
 

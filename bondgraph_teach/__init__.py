@@ -1,75 +1,68 @@
 """bondgraph_teach: bond graphs for teaching vehicle dynamics.
 
-The data flow one way::
+The data flow one way, one layer (a sub-package) a stage::
 
-    BondGraph -> assign_causality() -> state_equations() -> LinearModel / simulate -> plots
+    core -> causality -> equations -> analysis -> inputs -> vehicles -> views / teaching
 
 >>> import bondgraph_teach as bgt
 >>> g = bgt.BondGraph("RC")
+>>> _ = g.add("Se", "V", id="battery"), g.add("0", id="J"), g.add("C", "Cap", id="cap")
+>>> _ = g.chain("battery", "J", "cap")
+>>> g.assign_causality().derivative
+['cap']
 """
 
-from .draw import draw, draw_steps  # eager: the module and the function share a name
-from .elements import Element, parse_expr, symbol
-from .errors import (
+from . import analysis, causality, equations, inputs, teaching, vehicles, views
+from .analysis import LinearModel, simulate
+from .causality import CausalityResult, assign_causality
+from .core import (
+    Bond,
+    BondGraph,
     BondGraphError,
     CausalityConflict,
     DerivationError,
+    Element,
     FormatError,
     GraphError,
     NonlinearModelError,
     ParameterError,
+    load,
+    parse_expr,
+    save,
+    symbol,
 )
-from .graph import Bond, BondGraph, load, save
+from .equations import StateEquations, state_equations
+from .inputs import roads, tyres
+from .teaching import examples, exercises
+from .views import draw, draw_steps
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "Bond",
-    "BondGraph",
-    "BondGraphError",
-    "CausalityConflict",
-    "DerivationError",
-    "Element",
-    "draw",
-    "draw_steps",
-    "FormatError",
-    "GraphError",
-    "NonlinearModelError",
-    "ParameterError",
-    "load",
-    "parse_expr",
-    "save",
-    "symbol",
+    "Bond", "BondGraph", "BondGraphError", "CausalityConflict", "CausalityResult",
+    "DerivationError", "Element", "FormatError", "GraphError", "LinearModel",
+    "NonlinearModelError", "ParameterError", "StateEquations", "analysis", "assign_causality",
+    "causality", "causality_stepper", "draw", "draw_steps", "equations", "examples",
+    "exercises", "explore", "inputs", "load", "parse_expr", "roads", "save", "simulate",
+    "state_equations", "symbol", "teaching", "tyres", "vehicles", "views", "widgets",
 ]
 
-
-_LAZY = {  # name -> (module, attribute or None for the module itself)
-    "assign_causality": ("causality", "assign_causality"),
-    "CausalityResult": ("causality", "CausalityResult"),
-    "state_equations": ("equations", "state_equations"),
-    "StateEquations": ("equations", "StateEquations"),
-    "LinearModel": ("linear", "LinearModel"),
-    "simulate": ("simulate", "simulate"),
-    "causality_stepper": ("stepper", "causality_stepper"),
-    "explore": ("widgets", "explore"),
-    "vehicles": ("vehicles", None),
-    "roads": ("roads", None),
-    "tyres": ("tyres", None),
-    "widgets": ("widgets", None),
-    "exercises": ("exercises", None),
-    "examples": ("examples", None),
+# These need ipywidgets, an optional dependency (pip install bondgraph_teach[widgets]).
+_NEEDS_IPYWIDGETS = {
+    "causality_stepper": ("views.stepper", "causality_stepper"),
+    "explore": ("views.widgets", "explore"),
+    "widgets": ("views.widgets", None),
 }
 
 
 def __getattr__(name: str):
-    # Later stages of the pipeline are imported on first use, so that `import
-    # bondgraph_teach` stays fast and a module never imports one further down the line.
-    if name in _LAZY:
+    # Imported on first use so that the package imports without ipywidgets.
+    if name in _NEEDS_IPYWIDGETS:
         import importlib
 
-        module_name, attribute = _LAZY[name]
+        module_name, attribute = _NEEDS_IPYWIDGETS[name]
         module = importlib.import_module(f".{module_name}", __name__)
         value = module if attribute is None else getattr(module, attribute)
-        globals()[name] = value  # later lookups skip __getattr__ (and beat the submodule)
+        globals()[name] = value
         return value
     raise AttributeError(f"module 'bondgraph_teach' has no attribute {name!r}")

@@ -20,7 +20,7 @@ from bondgraph_teach.vehicles import (  # noqa: E402
     quarter_car_1dof,
     quarter_car_2dof,
 )
-from bondgraph_teach.vehicles.animation import (  # noqa: E402
+from bondgraph_teach.views.animation import (  # noqa: E402
     animate,
     animate_bump,
     animation_html,

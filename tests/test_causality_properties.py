@@ -14,8 +14,8 @@ from hypothesis import HealthCheck, assume, event, given, settings
 from strategies import graph_specs, spec_and_orders
 
 import bondgraph_teach as bgt
-from bondgraph_teach import causality
 from bondgraph_teach.causality import assign_causality, find_causal_loops
+from bondgraph_teach.causality import procedure as causality
 
 SETTINGS = settings(max_examples=60, deadline=None,
                     suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
@@ -219,7 +219,7 @@ def test_linear_random_graphs_derive_with_energy_balance(spec):
 def test_brute_force_helper_finds_the_known_answer():
     # The helper itself: a mass-spring-damper has exactly one pattern with both storage
     # elements integral.
-    from bondgraph_teach.examples import mass_spring_damper
+    from bondgraph_teach.teaching.examples import mass_spring_damper
 
     g = mass_spring_damper()
     patterns = list(all_valid_patterns(g))

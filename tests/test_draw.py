@@ -23,7 +23,7 @@ import pytest  # noqa: E402
 
 import bondgraph_teach as bgt  # noqa: E402
 from bondgraph_teach.causality import assign_causality, find_causal_loops  # noqa: E402
-from bondgraph_teach.draw import (  # noqa: E402
+from bondgraph_teach.views.draw import (  # noqa: E402
     ARBITRARY_COLOR,
     DERIVATIVE_COLOR,
     HIGHLIGHT_COLOR,
@@ -32,8 +32,8 @@ from bondgraph_teach.draw import (  # noqa: E402
     draw_steps,
     element_label,
 )
-from bondgraph_teach.geometry import Box, segment_hits_box, segments_cross  # noqa: E402
-from bondgraph_teach.layout import Layout  # noqa: E402
+from bondgraph_teach.views.geometry import Box, segment_hits_box, segments_cross  # noqa: E402
+from bondgraph_teach.views.layout import Layout  # noqa: E402
 
 _SPEC = importlib.util.spec_from_file_location(
     "render_drawings", Path(__file__).resolve().parents[1] / "tools" / "render_drawings.py")

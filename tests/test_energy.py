@@ -12,7 +12,7 @@ from test_equations import cubic_spring_graph
 
 import bondgraph_teach as bgt
 from bondgraph_teach import examples as ex
-from bondgraph_teach.elements import symbol
+from bondgraph_teach.core.elements import symbol
 from bondgraph_teach.equations import energy_balance, state_equations
 
 

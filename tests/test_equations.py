@@ -13,7 +13,7 @@ import sympy as sp
 
 import bondgraph_teach as bgt
 from bondgraph_teach import examples as ex
-from bondgraph_teach.elements import symbol
+from bondgraph_teach.core.elements import symbol
 from bondgraph_teach.equations import state_equations
 
 

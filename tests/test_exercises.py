@@ -12,8 +12,8 @@ import pytest
 import sympy as sp
 
 import bondgraph_teach as bgt
-from bondgraph_teach.examples import mass_spring_damper, msd_chain, series_rlc
-from bondgraph_teach.exercises import (
+from bondgraph_teach.teaching.examples import mass_spring_damper, msd_chain, series_rlc
+from bondgraph_teach.teaching.exercises import (
     Feedback,
     _solve_strokes,
     check_causality,

@@ -11,7 +11,7 @@ from strategies import graph_specs
 
 import bondgraph_teach as bgt
 from bondgraph_teach import examples as ex
-from bondgraph_teach.elements import symbol
+from bondgraph_teach.core.elements import symbol
 
 # The example of bondgraph-format.md, verbatim.
 FORMAT_EXAMPLE = {

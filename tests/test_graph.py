@@ -7,7 +7,7 @@ import sympy as sp
 
 import bondgraph_teach as bgt
 from bondgraph_teach import examples as ex
-from bondgraph_teach.elements import Element, article, is_name, parse_expr, symbol
+from bondgraph_teach.core.elements import Element, article, is_name, parse_expr, symbol
 
 
 def test_add_and_connect_return_ids():

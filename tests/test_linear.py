@@ -11,8 +11,8 @@ import pytest
 import scipy.integrate as si
 import scipy.signal as ssig
 
-from bondgraph_teach.errors import ParameterError
-from bondgraph_teach.linear import LinearModel, magnitude, phase
+from bondgraph_teach.analysis.linear import LinearModel, magnitude, phase
+from bondgraph_teach.core.errors import ParameterError
 
 
 def msd(m: float, k: float, c: float, **kwargs) -> LinearModel:

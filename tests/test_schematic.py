@@ -19,7 +19,7 @@ from bondgraph_teach.vehicles import (  # noqa: E402
     quarter_car_2dof,
     single_track,
 )
-from bondgraph_teach.vehicles.schematic import (  # noqa: E402
+from bondgraph_teach.views.schematic import (  # noqa: E402
     dashpot,
     schematic,
     symbol_label,

@@ -15,9 +15,9 @@ import scipy.integrate as si
 import sympy as sp
 from scipy.special import gamma
 
-from bondgraph_teach.errors import BondGraphError, DerivationError, ParameterError
-from bondgraph_teach.linear import LinearModel
-from bondgraph_teach.simulate import SimulationError, compile_equations, simulate
+from bondgraph_teach.analysis.linear import LinearModel
+from bondgraph_teach.analysis.simulation import SimulationError, compile_equations, simulate
+from bondgraph_teach.core.errors import BondGraphError, DerivationError, ParameterError
 
 
 @dataclass
@@ -257,4 +257,4 @@ def test_the_package_attribute_simulate_is_callable():
 
     res = bgt.simulate(MSD, MSD_VALUES, (0, 0.1), inputs={"F": 1.0}, t_eval=[0.1])
     assert res["q_spring"][0] > 0
-    assert bgt.simulate.SimulationResult is type(res)
+    assert bgt.analysis.SimulationResult is type(res)

@@ -274,7 +274,7 @@ def test_parameter_errors_name_the_parameter():
 
 
 def test_fresh_graph_is_valid_and_round_trips_when_linear():
-    from bondgraph_teach.graph import BondGraph
+    from bondgraph_teach.core.graph import BondGraph
 
     g = single_track_graph()
     g.validate()

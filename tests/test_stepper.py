@@ -10,8 +10,8 @@ import ipywidgets as w  # noqa: E402
 import pytest  # noqa: E402
 from ipywidgets.embed import embed_minimal_html  # noqa: E402
 
-from bondgraph_teach.examples import mass_spring_damper, series_rlc  # noqa: E402
-from bondgraph_teach.stepper import CausalityStepper, causality_stepper, steps_table  # noqa: E402
+from bondgraph_teach.teaching.examples import mass_spring_damper, series_rlc  # noqa: E402
+from bondgraph_teach.views.stepper import CausalityStepper, causality_stepper, steps_table  # noqa: E402
 
 
 @pytest.fixture

@@ -23,7 +23,7 @@ import pytest  # noqa: E402
 from test_draw import crossing_bonds, overlapping_labels  # noqa: E402
 
 import bondgraph_teach.vehicles as vehicles  # noqa: E402
-from bondgraph_teach.draw import draw  # noqa: E402
+from bondgraph_teach.views.draw import draw  # noqa: E402
 
 #: name -> (builder, most crossings allowed)
 RIDE_MODELS = {

@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from bondgraph_teach.elements import parse_expr
-from bondgraph_teach.errors import ParameterError
+from bondgraph_teach.core.elements import parse_expr
+from bondgraph_teach.core.errors import ParameterError
 from bondgraph_teach.vehicles import (
     full_car_7dof,
     half_car_roll_4dof,

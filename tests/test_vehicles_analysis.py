@@ -18,7 +18,7 @@ from test_vehicles import (
 )
 
 from bondgraph_teach import roads
-from bondgraph_teach.errors import ParameterError
+from bondgraph_teach.core.errors import ParameterError
 from bondgraph_teach.vehicles import (
     analysis,
     full_car_7dof,

@@ -1,4 +1,4 @@
-"""bondgraph_teach.widgets: live sliders, static frames behind jslink-ed sliders, bad params."""
+"""bondgraph_teach.views.widgets: live sliders, static frames behind jslink-ed sliders."""
 
 from __future__ import annotations
 

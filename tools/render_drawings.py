@@ -29,7 +29,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from bondgraph_teach import BondGraph  # noqa: E402
-from bondgraph_teach.examples import series_rlc  # noqa: E402,F401  (used by the tests too)
+from bondgraph_teach.teaching.examples import series_rlc  # noqa: E402,F401  (used by the tests too)
 
 OUT = Path(__file__).resolve().parent / "out"
 
@@ -205,7 +205,7 @@ PICTURES = {
 
 
 def render(name: str) -> Path:
-    from bondgraph_teach.draw import draw
+    from bondgraph_teach.views.draw import draw
 
     g = PICTURES[name]()
     started = time.perf_counter()

@@ -8,7 +8,7 @@ overrides (``ksf=12000.0``); the numbers come from the model's derived equations
 Road inputs. The models take road *velocities*. The rear wheels see the front road
 ``tau = (a + b)/V`` later: exactly in time responses (the rear input is the front one
 shifted) and in frequency responses (a factor exp(-j omega tau)); in the random response by
-a Pade approximation of selectable order (:func:`bondgraph_teach.roads.pade_delay`) put in
+a Pade approximation of selectable order (:func:`bondgraph_teach.inputs.roads.pade_delay`) put in
 front of the rear inputs. Left and right tracks are identical or independent.
 
 Displacements are not states (the states are momenta and deflections); they follow exactly
@@ -32,9 +32,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import roads
-from ..errors import ParameterError
-from ..linear import LinearModel, Mode, TimeResponse
+from ..analysis.linear import LinearModel, Mode, TimeResponse
+from ..core.errors import ParameterError
+from ..inputs import roads
 from .model import VehicleModel
 from .ride_geometry import (
     _info,
@@ -338,7 +338,7 @@ def road_response(model: VehicleModel, road: roads.RoadInput, t, *,
     :func:`displacement_outputs` (``z_road_f``, ``z_wheel_f``, ``z_body_f``, ``z_body``,
     ``theta``...). The delay is exact (the rear input is the front one shifted); the
     response at the samples ``t`` is exact for a road velocity linear between samples
-    (:meth:`~bondgraph_teach.linear.LinearModel.time_response`), so for a smooth road the
+    (:meth:`~bondgraph_teach.analysis.linear.LinearModel.time_response`), so for a smooth road the
     sampling error is of order (f dt)^2, f the road's frequencies.
 
     >>> from bondgraph_teach.vehicles import quarter_car_2dof

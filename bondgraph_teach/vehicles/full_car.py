@@ -17,7 +17,7 @@ joined to the bounce 1-junction directly and to the pitch and roll 1-junctions t
 
 from __future__ import annotations
 
-from ..graph import BondGraph
+from ..core.graph import BondGraph
 from .half_car import add_anti_roll_bar
 from .model import VehicleModel
 from .pitch_plane import JAZAR_FULL_CAR, add_lever, add_rotation

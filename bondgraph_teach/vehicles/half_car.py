@@ -22,7 +22,7 @@ by the springs) the road never excites; transfer functions and variances do not 
 
 from __future__ import annotations
 
-from ..graph import BondGraph
+from ..core.graph import BondGraph
 from .model import VehicleModel
 from .pitch_plane import JAZAR_FULL_CAR, add_lever, add_rotation
 from .quarter_car import _model, add_body, add_corner, corner_info, corner_outputs, suffix

@@ -9,7 +9,7 @@ for its equations; nothing is re-derived by hand.
 * :func:`step_steer`, :func:`sine_steer`: steering inputs, functions of time (vectorised);
 * :func:`linear_response`: small inputs, the exact response of the linear model;
   :func:`nonlinear_response`: large inputs, the Magic Formula model integrated by
-  :func:`~bondgraph_teach.simulate.simulate`;
+  :func:`~bondgraph_teach.analysis.simulation.simulate`;
 * :func:`steady_turn`: the nonlinear steady turn for a lateral acceleration, with the tyres'
   local slopes and the eigenvalues there (where an oversteering car loses stability);
 * :func:`vehicle_path`: X, Y and heading in the ground plane from u, v and r;
@@ -33,8 +33,8 @@ import numpy as np
 from scipy import optimize
 from scipy.integrate import cumulative_trapezoid
 
-from ..errors import ParameterError
-from ..tyres import MagicFormula
+from ..core.errors import ParameterError
+from ..inputs.tyres import MagicFormula
 from .single_track import SingleTrackModel
 
 __all__ = [
@@ -186,7 +186,7 @@ def sine_steer(amplitude: float, frequency: float, t_start: float = 0.0,
 
 def linear_response(model: SingleTrackModel, delta: Callable | float, t: Sequence[float],
                     **overrides: float):
-    """The linear model's exact response (a :class:`~bondgraph_teach.linear.TimeResponse`)
+    """The linear model's exact response (a :class:`~bondgraph_teach.analysis.linear.TimeResponse`)
     to the steering ``delta(t)`` (rad) from straight running."""
     grid = np.asarray(t, dtype=float)
     samples = delta(grid) if callable(delta) else np.full(grid.shape, float(delta))
@@ -196,7 +196,7 @@ def linear_response(model: SingleTrackModel, delta: Callable | float, t: Sequenc
 def nonlinear_response(model: SingleTrackModel, delta: Callable | float, t: Sequence[float],
                        max_step: float = 0.02, **overrides: float):
     """The model's own (nonlinear) equations integrated for ``delta(t)`` from straight running;
-    a :class:`~bondgraph_teach.simulate.SimulationResult` sampled at ``t``."""
+    a :class:`~bondgraph_teach.analysis.simulation.SimulationResult` sampled at ``t``."""
     grid = np.asarray(t, dtype=float)
     steer = (lambda s: float(delta(s))) if callable(delta) else float(delta)
     return model.simulate((float(grid[0]), float(grid[-1])), steer, t_eval=grid,

@@ -4,7 +4,7 @@ A builder in :mod:`bondgraph_teach.vehicles` returns one. The equations are deri
 the graph once (and cached); :meth:`VehicleModel.linear` then only substitutes numbers,
 which is what sliders call.
 
->>> from bondgraph_teach.examples import mass_spring_damper
+>>> from bondgraph_teach.teaching.examples import mass_spring_damper
 >>> m = VehicleModel("msd", mass_spring_damper(), {"m": 1.0, "k": 100.0, "c": 2.0},
 ...                  outputs={"x_rate": ("flow", "mass")}, positive=("m", "k"))
 >>> round(float(m.linear().natural_frequencies()[0]), 3)
@@ -17,8 +17,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..errors import ParameterError
-from ..graph import BondGraph
+from ..core.errors import ParameterError
+from ..core.graph import BondGraph
 
 
 @dataclass
@@ -46,7 +46,7 @@ class VehicleModel:
     def equations(self):
         """The state equations derived from the graph (derived once, then cached)."""
         if self._equations is None:
-            from ..equations import state_equations
+            from ..equations.derivation import state_equations
 
             self._equations = state_equations(
                 self.graph, outputs=self.outputs, inputs=list(self.inputs) or None
@@ -55,7 +55,7 @@ class VehicleModel:
 
     def parameters(self, **overrides: float) -> dict[str, float]:
         """Defaults updated with ``overrides``, checked: unknown names and impossible values
-        raise :class:`~bondgraph_teach.errors.ParameterError` naming the parameter."""
+        raise :class:`~bondgraph_teach.core.errors.ParameterError` naming the parameter."""
         values = dict(self.defaults)
         for name, value in overrides.items():
             if name not in values:
@@ -85,7 +85,7 @@ class VehicleModel:
         return f" {self.units[name]}" if name in self.units else ""
 
     def linear(self, **overrides: float):
-        """The numeric :class:`~bondgraph_teach.linear.LinearModel` for these parameters.
+        """The numeric :class:`~bondgraph_teach.analysis.linear.LinearModel` for these parameters.
 
         The last few are kept: analyses called one after the other with the same values (a
         slider update) share one LinearModel and its eigen-decomposition. LinearModel's

@@ -15,7 +15,7 @@ rotation side (corner velocity = arm * angular rate); the bond directions give t
 
 from __future__ import annotations
 
-from ..graph import BondGraph
+from ..core.graph import BondGraph
 from .model import VehicleModel
 from .quarter_car import _model, add_body, add_corner, corner_info, corner_outputs, suffix
 

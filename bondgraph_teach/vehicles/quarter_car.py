@@ -22,7 +22,7 @@ the suspension force; the body side is joined to it.
 
 from __future__ import annotations
 
-from ..graph import BondGraph
+from ..core.graph import BondGraph
 from .model import VehicleModel
 
 QUARTER_CAR_CITATION = (

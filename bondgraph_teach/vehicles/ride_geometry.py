@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import roads
-from ..errors import ParameterError
+from ..core.errors import ParameterError
+from ..inputs import roads
 from .model import VehicleModel
 
 

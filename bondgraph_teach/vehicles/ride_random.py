@@ -3,7 +3,7 @@ wheels through a Pade delay, left and right tracks identical or independent; sta
 mean squares by Lyapunov; and the sprung/unsprung comparison of the seed paper.
 
 The road velocity is white noise of intensity
-W = :func:`~bondgraph_teach.roads.white_velocity_intensity` (ISO 8608, waviness 2). Its
+W = :func:`~bondgraph_teach.inputs.roads.white_velocity_intensity` (ISO 8608, waviness 2). Its
 displacement is then a random walk with unbounded variance, and so are the body's and the
 wheels' displacements; with ``n_min`` (cycles/m) the road displacement is instead white
 noise through a first-order low-pass of corner 2 pi n_min V (z' = -2 pi n_min V z + w, the
@@ -24,9 +24,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import roads
-from ..errors import ParameterError
-from ..linear import LinearModel, MeanSquare
+from ..analysis.linear import LinearModel, MeanSquare
+from ..core.errors import ParameterError
+from ..inputs import roads
 from .model import VehicleModel
 from .ride_geometry import _info, _is_rear, _is_right, _wheelbase_delay, displacement_outputs
 

@@ -33,7 +33,7 @@ law ``Fy = MF(f/u)`` written in the R element's flow ``f_tyre_f``. The tyre diss
 Signs (ISO 8855 axes): x forward, y to the left, z up; yaw rate ``r`` positive
 counter-clockwise seen from above; ``delta`` positive to the left (a left turn). A
 positive slip angle gives a positive (leftward) force: the convention of Rajamani and
-of :mod:`bondgraph_teach.tyres` (ISO 8855 counts the slip angle with the opposite sign).
+of :mod:`bondgraph_teach.inputs.tyres` (ISO 8855 counts the slip angle with the opposite sign).
 
 Default parameters (``DEFAULTS``): the passenger sedan of Rajamani, *Vehicle Dynamics and
 Control*, 2nd ed. (2012), Ch. 3 (lateral control; values as used in its lane-keeping
@@ -43,7 +43,7 @@ copy). An axle has two tyres, so ``Cf = Cr = 160 000 N/rad``. Forward speed 20 m
 The Magic Formula tyres (``tyres="magic"``) keep the same cornering stiffness (so the two
 models agree for small inputs) and add the road friction ``mu`` (peak force = ``mu`` times
 the static axle load), the shape factor and the curvature factor of the package's
-teaching tyre (:data:`bondgraph_teach.tyres.TEACHING_LATERAL`).
+teaching tyre (:data:`bondgraph_teach.inputs.tyres.TEACHING_LATERAL`).
 
 >>> car = single_track()
 >>> car.linear().states
@@ -63,10 +63,10 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ..elements import symbol
-from ..errors import ParameterError
-from ..graph import BondGraph
-from ..tyres import TEACHING_LATERAL, MagicFormula, magic_formula_law
+from ..core.elements import symbol
+from ..core.errors import ParameterError
+from ..core.graph import BondGraph
+from ..inputs.tyres import TEACHING_LATERAL, MagicFormula, magic_formula_law
 from .model import VehicleModel
 
 __all__ = ["DEFAULTS", "GRAVITY", "MAGIC_DEFAULTS", "SingleTrackModel", "single_track"]
@@ -277,7 +277,7 @@ class SingleTrackModel(VehicleModel):
         return values
 
     def magic_formula(self, axle: str, **overrides: float) -> MagicFormula:
-        """The axle's :class:`~bondgraph_teach.tyres.MagicFormula` (magic tyres only).
+        """The axle's :class:`~bondgraph_teach.inputs.tyres.MagicFormula` (magic tyres only).
 
         >>> mf = single_track("magic").magic_formula("f")
         >>> round(mf.cornering_stiffness)
@@ -316,13 +316,13 @@ class SingleTrackModel(VehicleModel):
         return self._linearised
 
     def linear(self, **overrides: float):
-        """The numeric :class:`~bondgraph_teach.linear.LinearModel` at speed ``u``.
+        """The numeric :class:`~bondgraph_teach.analysis.linear.LinearModel` at speed ``u``.
 
         >>> model = single_track().linear(u=30.0)
         >>> model.outputs[:4]
         ('r', 'v', 'a_y', 'beta')
         """
-        from ..linear import LinearModel
+        from ..analysis.linear import LinearModel
 
         values = self.parameters(**overrides)
         _, params, fn = self._symbolic()
@@ -394,9 +394,9 @@ class SingleTrackModel(VehicleModel):
 
     # ---- nonlinear simulation ------------------------------------------------------------
     def compiled(self):
-        """The equations as NumPy functions (:func:`~bondgraph_teach.simulate.compile_equations`),
+        """The equations as NumPy functions (:func:`~bondgraph_teach.analysis.compile_equations`),
         compiled once per graph."""
-        from ..simulate import compile_equations
+        from ..analysis.simulation import compile_equations
 
         shared = _DERIVED.setdefault(id(self.graph), {})
         if "compiled" not in shared:
@@ -406,13 +406,13 @@ class SingleTrackModel(VehicleModel):
     def simulate(self, t_span, delta, x0=None, t_eval=None, **options: Any):
         """Integrate the (nonlinear) state equations for a steering input ``delta(t)``
         (rad, a function or a constant); ``options`` may hold parameter overrides (by
-        name) and :func:`~bondgraph_teach.simulate.simulate` keywords.
+        name) and :func:`~bondgraph_teach.analysis.simulation.simulate` keywords.
 
         >>> res = single_track().simulate((0, 2), 0.01, t_eval=[2.0])
         >>> float(res["r"][0]) > 0                   # steering left turns the car left
         True
         """
-        from ..simulate import simulate
+        from ..analysis.simulation import simulate
 
         names = set(self.defaults)
         overrides = {k: options.pop(k) for k in list(options) if k in names}

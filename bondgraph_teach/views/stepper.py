@@ -10,7 +10,7 @@ bond in blue), the step's text, and the table of all steps so far.
   ``Stack`` widgets whose ``selected_index`` is ``jslink``-ed to the slider (and a Play
   button), so the slider works in the built HTML with no kernel.
 
->>> from bondgraph_teach.examples import series_rlc
+>>> from bondgraph_teach.teaching.examples import series_rlc
 >>> s = causality_stepper(series_rlc(), static=False)
 >>> s.step, s.next_button.click(), s.step
 (1, None, 2)
@@ -25,14 +25,14 @@ from typing import Any
 
 import ipywidgets as w
 
+from ..core.graph import BondGraph
 from .draw import Frame, StepPictures
-from .graph import BondGraph
 
 
 def steps_table(graph: BondGraph, trace: list, upto: int) -> str:
     """HTML table of trace steps ``1..upto``, the last one emphasised.
 
-    >>> from bondgraph_teach.examples import series_rlc
+    >>> from bondgraph_teach.teaching.examples import series_rlc
     >>> g = series_rlc(); t = g.assign_causality().trace
     >>> steps_table(g, t, 2).count("<tr")
     3
@@ -58,7 +58,7 @@ class CausalityStepper(w.VBox):
 
     Live: ``previous_button``, ``next_button``, ``slider`` (step number), ``image``,
     ``caption``, ``table``. Static: ``slider`` (a ``SelectionSlider`` whose ``index`` is the
-    step minus one), ``frames`` (one :class:`~bondgraph_teach.draw.Frame` per step), ``stacks``
+    step minus one), ``frames`` (one :class:`~.draw.Frame` per step), ``stacks``
     and ``links`` (the ``jslink`` objects that drive the stacks in the browser).
     """
 
@@ -68,7 +68,7 @@ class CausalityStepper(w.VBox):
 
         super().__init__()
         if causality is None:
-            from .causality import assign_causality
+            from ..causality.procedure import assign_causality
 
             causality = assign_causality(graph)
         self.graph, self.result = graph, causality
@@ -173,7 +173,7 @@ def causality_stepper(graph: BondGraph, causality: Any = None, *, static: bool |
     ``static`` defaults to the ``BONDGRAPH_TEACH_STATIC`` environment variable (see the module
     docstring for the two modes); ``causality`` defaults to ``assign_causality(graph)``.
 
-    >>> from bondgraph_teach.examples import series_rlc
+    >>> from bondgraph_teach.teaching.examples import series_rlc
     >>> s = causality_stepper(series_rlc(), static=True)
     >>> len(s.frames) == s.count, s.step
     (True, 1)

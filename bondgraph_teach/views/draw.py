@@ -1,7 +1,7 @@
 """Bond-graph drawings with matplotlib: labels, half-arrows, causal strokes, bond numbers.
 
 >>> import bondgraph_teach as bgt
->>> from bondgraph_teach.examples import series_rlc
+>>> from bondgraph_teach.teaching.examples import series_rlc
 >>> g = series_rlc()
 >>> d = draw(g, g.assign_causality())
 >>> len(d.half_arrows), len(d.strokes), d.labels["inductor"].get_text()
@@ -22,7 +22,7 @@ Conventions (the book's figures follow them):
   loops) and causal loops are coloured and named in a legend; ``highlight=`` bonds are drawn
   thicker, in blue.
 
-Positions come from the elements' ``pos`` or are computed (:mod:`bondgraph_teach.layout`). The
+Positions come from the elements' ``pos`` or are computed (:mod:`bondgraph_teach.views.layout`). The
 drawing's data unit is the em of its font, so it scales from three bonds to a full car: the
 font is made as large as fits a book page (at most 11 pt, at least 6.5 pt).
 """
@@ -39,8 +39,9 @@ from typing import Any
 import sympy as sp
 from sympy.printing.conventions import split_super_sub
 
-from .elements import Element
-from .errors import GraphError
+from ..core.elements import Element
+from ..core.errors import GraphError
+from ..core.graph import BondGraph
 from .geometry import (
     Box,
     Point,
@@ -50,7 +51,6 @@ from .geometry import (
     segment_hits_box,
     unit,
 )
-from .graph import BondGraph
 from .layout import Layout, compute_layout, scale_positions
 
 BOND_COLOR = "#222222"
@@ -105,7 +105,7 @@ def symbol_math(name: str) -> str:
 def expr_math(expr: sp.Expr) -> str:
     """Inline mathtext (without ``$``) for a parameter: ``1/k_s`` -> ``1/k_{s}``.
 
-    >>> from bondgraph_teach.elements import parse_expr
+    >>> from bondgraph_teach.core.elements import parse_expr
     >>> expr_math(parse_expr("1/k_s")), expr_math(parse_expr("a*b"))
     ('1/k_{s}', 'a b')
     """
@@ -120,7 +120,7 @@ def element_label(el: Element) -> str:
 
     Falls back to plain text when the mathtext would not parse.
 
-    >>> from bondgraph_teach.elements import Element, parse_expr
+    >>> from bondgraph_teach.core.elements import Element, parse_expr
     >>> element_label(Element("spring", "C", parse_expr("1/k_s")))
     'C : $1/k_{s}$'
     """
@@ -254,7 +254,7 @@ def draw(
     ``highlight``: bond ids drawn thick and blue. Without ``ax`` a new pyplot figure is made,
     sized so that the font is as large as fits a book page.
 
-    >>> from bondgraph_teach.examples import mass_spring_damper
+    >>> from bondgraph_teach.teaching.examples import mass_spring_damper
     >>> d = draw(mass_spring_damper(), True, title="mass, spring, damper")
     >>> sorted(d.strokes) == sorted(d.bond_lines)
     True
@@ -290,7 +290,7 @@ def _strokes_of(graph: BondGraph, causality: Any) -> tuple[Any, dict[str, str]]:
     if causality is None or causality is False:
         return None, {}
     if causality is True:
-        from .causality import assign_causality
+        from ..causality.procedure import assign_causality
 
         causality = assign_causality(graph)
     if isinstance(causality, Mapping):
@@ -577,7 +577,7 @@ def draw_steps(graph: BondGraph, causality: Any = None, *, layout: Any = "auto",
     """One frame per step of the causality trace: the strokes assigned so far, the newest
     bond highlighted, the step's text as the caption. One figure is drawn and re-styled.
 
-    >>> from bondgraph_teach.examples import series_rlc
+    >>> from bondgraph_teach.teaching.examples import series_rlc
     >>> frames = draw_steps(series_rlc())
     >>> len(frames), frames[0].png[:4] == b"\\x89PNG"
     (5, True)
@@ -593,7 +593,7 @@ def draw_steps(graph: BondGraph, causality: Any = None, *, layout: Any = "auto",
 class StepPictures:
     """A drawing of a graph with all its strokes, re-styled to show trace step ``k``.
 
-    >>> from bondgraph_teach.examples import series_rlc
+    >>> from bondgraph_teach.teaching.examples import series_rlc
     >>> pictures = StepPictures(series_rlc())
     >>> pictures.frame(2).caption.startswith("Step 2/5")
     True
@@ -604,7 +604,7 @@ class StepPictures:
                  dpi: float = 100, bond_numbers: bool = True,
                  figsize: tuple[float, float] | None = None):
         if causality is None:
-            from .causality import assign_causality
+            from ..causality.procedure import assign_causality
 
             causality = assign_causality(graph)
         self.graph, self.result, self.dpi = graph, causality, dpi

@@ -38,6 +38,7 @@ from .elements import (
     symbol,
 )
 from .errors import FormatError, GraphError
+from .pipeline import stage
 
 FORMAT = "bg-neutral-1"
 
@@ -65,6 +66,43 @@ class BondGraph:
         self.bonds: dict[str, Bond] = {}
         self._counts: dict[str, int] = {}
         self.input_names: list[str] | None = None  # None: every symbol of every source
+        self._version = 0
+        self._derived: dict[Any, tuple[int, Any]] = {}
+
+    # -- the version and what is derived from it -----------------------------------------
+    @property
+    def version(self) -> int:
+        """A number that every edit of the graph (or of one of its elements) increases.
+
+        >>> g = BondGraph("v"); before = g.version; _ = g.add("1", id="J")
+        >>> g.version > before
+        True
+        """
+        return self._version
+
+    def touch(self) -> None:
+        """Record an edit: results derived before it are no longer returned."""
+        self._version += 1
+
+    def derived(self, key: Any, compute: Any) -> Any:
+        """``compute()``, remembered under ``key`` until the graph is next edited.
+
+        Causality, state equations and the models built from them are cached here, so an
+        edited graph never answers with results of its former self.
+
+        >>> g = BondGraph("cache"); calls = []
+        >>> _ = [g.derived("n", lambda: calls.append(1)) for _ in range(3)]
+        >>> len(calls)
+        1
+        >>> _ = g.add("1", id="J"); _ = g.derived("n", lambda: calls.append(1)); len(calls)
+        2
+        """
+        hit = self._derived.get(key)
+        if hit is not None and hit[0] == self._version:
+            return hit[1]
+        value = compute()
+        self._derived[key] = (self._version, value)
+        return value
 
     def declare_inputs(self, *names: str) -> None:
         """Say which symbols of the sources' parameters are inputs (the rest are parameters).
@@ -77,6 +115,7 @@ class BondGraph:
             if n not in found:
                 raise GraphError(f"input {n!r} is not a symbol of any source's parameter")
         self.input_names = list(names)
+        self.touch()
 
     # -- building ---------------------------------------------------------------------
     def add(
@@ -122,10 +161,13 @@ class BondGraph:
             law = parse_expr(law, f"{where}: law")
         if pos is not None:
             pos = _position(pos, where)
-        self.elements[id] = Element(
+        element = Element(
             id, type, expr, state=state, label=label, pos=pos, law=law,
             param_text=param if isinstance(param, str) else None,
         )
+        element.attach(self)
+        self.elements[id] = element
+        self.touch()
         return id
 
     def connect(
@@ -162,6 +204,7 @@ class BondGraph:
             el.bonds.append(id)
             if el.is_two_port:
                 self._assign_port(el, id, port if len(two_ports) == 1 else None)
+        self.touch()
         return id
 
     def chain(self, *ids: str) -> list[str]:
@@ -286,24 +329,18 @@ class BondGraph:
             return 1 if not into else -1
         return 1 if into else -1
 
-    # -- analysis shortcuts (the data flows one way: each module is imported lazily) ----
-    def assign_causality(self, **options: Any):
+    # -- the later stages (registered by their layers, see :mod:`.pipeline`) -----------
+    def assign_causality(self):
         """Run the sequential causality assignment; see :mod:`bondgraph_teach.causality`."""
-        from .causality import assign_causality
-
-        return assign_causality(self, **options)
+        return stage("assign_causality")(self)
 
     def state_equations(self, outputs: dict | None = None, **options: Any):
         """Derive the state equations; see :mod:`bondgraph_teach.equations`."""
-        from .equations import state_equations
-
-        return state_equations(self, outputs=outputs, **options)
+        return stage("state_equations")(self, outputs=outputs, **options)
 
     def draw(self, *args: Any, **kwargs: Any):
-        """Draw the graph; see :func:`bondgraph_teach.draw.draw`."""
-        from .draw import draw
-
-        return draw(self, *args, **kwargs)
+        """Draw the graph; see :func:`bondgraph_teach.views.draw.draw`."""
+        return stage("draw")(self, *args, **kwargs)
 
     # -- file format ------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
@@ -439,6 +476,7 @@ class BondGraph:
             el.bonds.append(bid)
             if end in ports:
                 el.port1, el.port2 = ports[end]
+        self.touch()
 
     def copy(self) -> BondGraph:
         """An independent copy (laws and positions included)."""

@@ -21,8 +21,6 @@ itself, so a stiff tyre next to a soft suspension is no trouble.
 
 from __future__ import annotations
 
-import sys
-import types
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -31,7 +29,7 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from .errors import DerivationError, ParameterError
+from ..core.errors import DerivationError, ParameterError
 
 __all__ = ["CompiledEquations", "SimulationError", "SimulationResult", "compile_equations",
            "simulate"]
@@ -326,7 +324,7 @@ def simulate(
     * ``t_eval``: where to report (default: the solver's own steps); ``max_step`` keeps the
       solver from stepping over short input events (a bump shorter than a step).
 
-    Raises :class:`~bondgraph_teach.errors.ParameterError` for missing/unknown names and
+    Raises :class:`~bondgraph_teach.core.errors.ParameterError` for missing/unknown names and
     :class:`SimulationError` if the integration fails, with the solver's message and the
     time reached.
 
@@ -449,14 +447,3 @@ def _outputs(model: CompiledEquations, t, X, U, p) -> np.ndarray:
     except (TypeError, ValueError):
         rows = [model.outputs(t[k], X[k], U[k], p) for k in range(K)]
         return np.array(rows, dtype=float).reshape(K, count)
-
-
-class _CallableModule(types.ModuleType):
-    """Lets ``bondgraph_teach.simulate(...)`` call the function: the package attribute
-    ``simulate`` is this module (Python binds a submodule to its package on import)."""
-
-    def __call__(self, *args: Any, **kwargs: Any) -> SimulationResult:
-        return simulate(*args, **kwargs)
-
-
-sys.modules[__name__].__class__ = _CallableModule

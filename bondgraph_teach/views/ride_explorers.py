@@ -4,7 +4,7 @@
 Each ``*_explorer()`` returns an :class:`ExplorerSpec`: ``setup()`` draws the figure once,
 ``update(handles, **values)`` recomputes the model for the slider values and moves the
 artists (it never makes a new figure), ``params`` are the sliders. A chapter shows it with
-:func:`show`, which is :func:`bondgraph_teach.widgets.explore` with the spec's settings:
+:func:`show`, which is :func:`bondgraph_teach.views.widgets.explore` with the spec's settings:
 live sliders in JupyterLab, precomputed frames in the built book.
 
 Every number drawn comes from the model's derived equations (``model.linear(...)``) through
@@ -26,10 +26,10 @@ from typing import Any
 
 import numpy as np
 
-from .. import roads
-from ..widgets import Param, as_params, explore
-from . import analysis
-from .model import VehicleModel
+from ..inputs import roads
+from ..vehicles import analysis
+from ..vehicles.model import VehicleModel
+from .widgets import Param, as_params, explore
 
 __all__ = ["EXPLORERS", "ExplorerSpec", "ride_model", "show"]
 
@@ -56,7 +56,7 @@ def _frozen(setup: Callable[[], tuple[Any, Any]]) -> Callable[[], tuple[Any, Any
 @dataclass
 class ExplorerSpec:
     """A slider figure: ``setup() -> (fig, handles)``, ``update(handles, **values)``,
-    ``params`` (name -> spec for :func:`~bondgraph_teach.widgets.explore`)."""
+    ``params`` (name -> spec for :func:`~bondgraph_teach.views.widgets.explore`)."""
 
     name: str
     setup: Callable[[], tuple[Any, Any]]
@@ -91,7 +91,7 @@ class ExplorerSpec:
 
 
 def show(spec: ExplorerSpec, **kwargs: Any):
-    """:func:`~bondgraph_teach.widgets.explore` of ``spec`` (live or static, as the
+    """:func:`~bondgraph_teach.views.widgets.explore` of ``spec`` (live or static, as the
     environment says); ``kwargs`` override its settings (``static=True``, ``grid=3``)."""
     options = {"title": spec.title, "grid": spec.grid, "dpi": spec.dpi}
     options.update(kwargs)
@@ -101,8 +101,8 @@ def show(spec: ExplorerSpec, **kwargs: Any):
 @cache
 def ride_model(name: str) -> VehicleModel:
     """The ride model ``name`` (default parameters), built and derived once per process."""
-    from . import full_car_7dof, half_car_roll_4dof, pitch_plane_4dof
-    from .quarter_car import quarter_car_1dof, quarter_car_2dof
+    from ..vehicles import full_car_7dof, half_car_roll_4dof, pitch_plane_4dof
+    from ..vehicles.quarter_car import quarter_car_1dof, quarter_car_2dof
 
     builders = {"quarter_car_1dof": quarter_car_1dof, "quarter_car_2dof": quarter_car_2dof,
                 "pitch_plane_4dof": pitch_plane_4dof, "half_car_roll_4dof": half_car_roll_4dof,
@@ -617,11 +617,11 @@ def mode_shape_figure(model: VehicleModel, amplitude: float = 0.22, columns: int
 def model_figure(model: VehicleModel, causality: Any = None,
                  size: tuple[float, float] | None = None):
     """The model's schematic next to its bond graph with causal strokes
-    (:func:`bondgraph_teach.draw.draw`), for the small models; the larger ones read better
+    (:func:`bondgraph_teach.views.draw.draw`), for the small models; the larger ones read better
     with each drawing in its own figure. Returns ``(fig, causality)``."""
     import matplotlib.pyplot as plt
 
-    from ..draw import draw
+    from .draw import draw
     from .schematic import schematic
 
     if causality is None:

@@ -26,7 +26,7 @@ from collections.abc import Callable
 import numpy as np
 from scipy import interpolate, signal
 
-from .errors import ParameterError
+from ..core.errors import ParameterError
 
 __all__ = [
     "ISO8608_CLASSES",

@@ -12,7 +12,7 @@ malformed or misspelt answer gets a message that says what to give instead.
 * :func:`check_number` -- a number, with a relative tolerance;
 * :func:`check_matrix` -- a symbolic or numeric matrix (A, B, ...).
 
->>> from bondgraph_teach.examples import mass_spring_damper
+>>> from bondgraph_teach.teaching.examples import mass_spring_damper
 >>> g = mass_spring_damper()
 >>> bool(check_state_equations(g, ["F - k*q_spring - c*p_mass/m", "p_mass/m"]))
 True
@@ -33,7 +33,7 @@ from typing import Any
 
 import sympy as sp
 
-from .elements import symbol
+from ..core.elements import symbol
 
 __all__ = [
     "Feedback",
@@ -180,7 +180,7 @@ class _Malformed(Exception):
 
 def _graph_of(obj: Any):
     """A BondGraph from a graph, a VehicleModel, StateEquations or a CausalityResult."""
-    from .graph import BondGraph
+    from ..core.graph import BondGraph
 
     if isinstance(obj, BondGraph):
         return obj
@@ -193,7 +193,7 @@ def _graph_of(obj: Any):
 
 def _equations_of(obj: Any):
     """Derived StateEquations from a graph, a VehicleModel or StateEquations."""
-    from .equations import StateEquations, state_equations
+    from ..equations.derivation import StateEquations, state_equations
 
     if isinstance(obj, StateEquations):
         return obj
@@ -603,7 +603,7 @@ def check_state_equations(graph: Any, rhs: Any) -> Feedback:
     Each row is compared with ``sympy.simplify``; the feedback names the first wrong rows
     and says how each differs (a sign, a missing or extra term, a wrong factor).
 
-    >>> from bondgraph_teach.examples import mass_spring_damper
+    >>> from bondgraph_teach.teaching.examples import mass_spring_damper
     >>> g = mass_spring_damper()
     >>> print(check_state_equations(g, ["F + k*q_spring - c*p_mass/m", "p_mass/m"]))
     Not yet. The rate of p_mass (row 1) is not right. Hint: the term in q_spring has the wrong sign.
@@ -967,13 +967,13 @@ def _solve_strokes(graph, fixed: dict[str, str]) -> dict[str, str] | None:
 
 
 def _reference_causality(graph):
-    from .causality import assign_causality
+    from ..causality.procedure import assign_causality
 
     return assign_causality(graph)
 
 
 def _read_strokes(graph, strokes: Any) -> dict[str, str]:
-    from .causality import CausalityResult
+    from ..causality.procedure import CausalityResult
 
     bonds = list(graph.bonds)
     listing = ", ".join(bonds)
@@ -1032,7 +1032,7 @@ def check_causality(graph: Any, strokes: Any) -> Feedback:
     the junction structure must not form a causal loop. R elements may take either causality.
     Bond ids may be written ``'b3'`` or ``3``.
 
-    >>> from bondgraph_teach.examples import mass_spring_damper
+    >>> from bondgraph_teach.teaching.examples import mass_spring_damper
     >>> g = mass_spring_damper()
     >>> fb = check_causality(g, {"b1": "J", "b2": "mass", "b3": "J", "b4": "J"})
     >>> bool(fb)
@@ -1065,7 +1065,7 @@ def check_causality(graph: Any, strokes: Any) -> Feedback:
             f"assignment with {best} exists",
             "give a storage element integral causality before you give an R or an internal "
             "bond an arbitrary one, and propagate after each choice")
-    from .causality import find_causal_loops
+    from ..causality.procedure import find_causal_loops
 
     loops = find_causal_loops(g, s)
     if loops and not ref.causal_loops:
@@ -1090,7 +1090,7 @@ def check_states(graph: Any, states: Any) -> Feedback:
     ``states`` lists state names (``'p_mass'``) or storage element ids (``'mass'``) in any
     order. When the choice is free (two rigidly joined masses) any valid choice is accepted.
 
-    >>> from bondgraph_teach.examples import mass_spring_damper
+    >>> from bondgraph_teach.teaching.examples import mass_spring_damper
     >>> print(check_states(mass_spring_damper(), ["q_spring"]))
     Not yet. The graph has 2 states and you gave 1. Hint: mass can be in integral causality too.
     """

@@ -7,7 +7,7 @@
 
 from __future__ import annotations
 
-from .graph import BondGraph
+from ..core.graph import BondGraph
 
 
 def mass_spring_damper() -> BondGraph:

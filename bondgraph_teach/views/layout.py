@@ -1,7 +1,7 @@
 """Where to draw each element of a bond graph.
 
 A :class:`Layout` gives every element the centre of its label, in *em* (1 = the font size),
-so that label sizes and distances compare directly; :mod:`bondgraph_teach.draw` uses em as
+so that label sizes and distances compare directly; :mod:`bondgraph_teach.views.draw` uses em as
 its data unit. :func:`compute_layout` makes one:
 
 * from the elements' ``pos`` when all have one, scaled so that no labels overlap and every
@@ -37,9 +37,9 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 
-from .errors import GraphError
+from ..core.errors import GraphError
+from ..core.graph import BondGraph
 from .geometry import Box, Point, clear_length, segment_hits_box, segments_cross
-from .graph import BondGraph
 
 GAP = 0.9
 """Least free space between two label boxes (em)."""

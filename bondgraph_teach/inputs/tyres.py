@@ -29,7 +29,7 @@ import numpy as np
 import sympy as sp
 from scipy import optimize
 
-from .errors import ParameterError
+from ..core.errors import ParameterError
 
 __all__ = [
     "BAKKER_1987_LATERAL",

@@ -23,6 +23,7 @@ from __future__ import annotations
 import keyword
 import re
 from dataclasses import dataclass, field
+from typing import Any
 
 import sympy as sp
 
@@ -121,6 +122,16 @@ class Element:
     bonds: list[str] = field(default_factory=list)
     param_text: str | None = None  # the parameter as written, kept for exact round trips
     explicit_state: bool | None = None  # was ``state`` given (kept for exact round trips)?
+
+    def attach(self, graph: Any) -> None:
+        """Belong to ``graph``: from now on an edit of this element counts as its edit."""
+        object.__setattr__(self, "_graph", graph)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        object.__setattr__(self, name, value)
+        graph = self.__dict__.get("_graph")
+        if graph is not None:
+            graph.touch()
 
     def __post_init__(self) -> None:
         if self.explicit_state is None:

@@ -33,8 +33,8 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ParameterError
-from .model import VehicleModel
+from ..core.errors import ParameterError
+from ..vehicles.model import VehicleModel
 
 __all__ = ["Schematic", "schematic", "symbol_label", "view_of"]
 

@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 import scipy.linalg as sla
 
-from .errors import ParameterError
+from ..core.errors import ParameterError
 
 __all__ = [
     "LinearModel",

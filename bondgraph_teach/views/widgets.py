@@ -47,7 +47,7 @@ from typing import Any
 
 import ipywidgets as w
 
-from .errors import ParameterError
+from ..core.errors import ParameterError
 
 STATIC_ENV = "BONDGRAPH_TEACH_STATIC"
 """Environment variable that switches :func:`explore` to static frames (``make book`` sets it)."""

@@ -35,8 +35,8 @@ import textwrap
 from collections import deque
 from dataclasses import dataclass, field
 
-from .errors import CausalityConflict, GraphError
-from .graph import BondGraph
+from ..core.errors import CausalityConflict, GraphError
+from ..core.graph import BondGraph
 
 RULES = {
     "source": "fix the causality of a source",
@@ -493,7 +493,7 @@ class _Procedure:
 def assign_causality(graph: BondGraph) -> CausalityResult:
     """Run the sequential causality assignment procedure on ``graph``.
 
-    Raises :class:`~bondgraph_teach.errors.CausalityConflict` when two sources impose the
+    Raises :class:`~bondgraph_teach.core.errors.CausalityConflict` when two sources impose the
     same variable (the message names both sources and where they meet).
 
     >>> import bondgraph_teach as bgt

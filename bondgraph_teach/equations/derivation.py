@@ -8,7 +8,7 @@ variables computed before it; substituting along that order expresses every rate
 states and inputs.
 
 * Linear graphs follow a fast path: each bond variable is kept as a linear combination
-  of states and inputs (:class:`~bondgraph_teach.lincomb.LinComb`) and ``A, B`` are
+  of states and inputs (:class:`~bondgraph_teach.equations.lincomb.LinComb`) and ``A, B`` are
   assembled directly.
 * Storage elements in **derivative causality** get an auxiliary unknown for their output;
   its equation (``e = m d f/dt`` for an I) is solved together with the states' rates.
@@ -36,10 +36,11 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
 from sympy.solvers.solveset import NonlinearError
 
-from .causality import CausalityResult, Variable, assign_causality, computed_variables
-from .elements import symbol
-from .errors import DerivationError, NonlinearModelError, ParameterError
-from .graph import BondGraph
+from ..causality.procedure import CausalityResult, Variable, assign_causality, computed_variables
+from ..core.elements import symbol
+from ..core.errors import DerivationError, NonlinearModelError, ParameterError
+from ..core.graph import BondGraph
+from ..core.pipeline import stage
 from .lincomb import LinComb, as_expr
 
 # Time. Its assumptions differ from a parameter's (real only), so that a parameter named
@@ -297,9 +298,7 @@ class StateEquations:
 
     # -- numbers -----------------------------------------------------------------------
     def linear(self, params: dict | None = None, **more: float):
-        """A numeric :class:`~bondgraph_teach.linear.LinearModel` for parameter values."""
-        from .linear import LinearModel
-
+        """A numeric :class:`~bondgraph_teach.analysis.LinearModel` for parameter values."""
         values = _parameter_values(self.parameters, {**(params or {}), **more})
         fn = self._cache.get("numeric")
         if fn is None:
@@ -309,7 +308,7 @@ class StateEquations:
 
         A, B, C, D = (np.atleast_2d(np.asarray(m, dtype=float)) for m in fn(*values))
         n, m, p = len(self.states), len(self.inputs), len(self.outputs)
-        return LinearModel(
+        return stage("linear_model")(
             A.reshape(n, n), B.reshape(n, m), C.reshape(p, n) if p else None,
             D.reshape(p, m) if p else None,
             states=[s.name for s in self.states], inputs=[u.name for u in self.inputs],
@@ -832,7 +831,7 @@ def _output_expr(eq: StateEquations, name: str, spec: Any) -> sp.Expr:
 
 
 def _output_from_expression(eq: StateEquations, name: str, text: Any) -> sp.Expr:
-    from .elements import parse_expr
+    from ..core.elements import parse_expr
 
     expr = parse_expr(text, f"output {name}")
     subs = {bond_symbol(eq.graph, var): v for var, v in eq.values.items()}

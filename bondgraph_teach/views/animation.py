@@ -1,7 +1,7 @@
 """Animations of the ride models driving over a bump, made from their time responses.
 
 :func:`animate` moves the artists of a :func:`~.schematic.schematic` through the samples of
-a :class:`~bondgraph_teach.linear.TimeResponse` (body, pitch, roll, wheels and road) and
+a :class:`~bondgraph_teach.analysis.linear.TimeResponse` (body, pitch, roll, wheels and road) and
 returns a Matplotlib ``FuncAnimation``; :func:`animate_bump` computes the response to a
 (1 - cos) bump first (:func:`~.analysis.bump_response`). :func:`animation_html` turns an
 animation into the self-contained JavaScript player of ``to_jshtml()`` (it plays in the built
@@ -26,11 +26,11 @@ from typing import Any
 
 import numpy as np
 
-from .. import roads as road_inputs
-from ..errors import ParameterError
-from ..linear import TimeResponse
-from . import analysis
-from .model import VehicleModel
+from ..analysis.linear import TimeResponse
+from ..core.errors import ParameterError
+from ..inputs import roads as road_inputs
+from ..vehicles import analysis
+from ..vehicles.model import VehicleModel
 from .schematic import Schematic, schematic
 from .schematic import view_of as _view
 
