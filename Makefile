@@ -15,7 +15,7 @@ BOOK_ENV   := $(KERNEL_ENV) BONDGRAPH_TEACH_STATIC=1
 SUDO       := $(shell test "$$(id -u)" = 0 || echo sudo)
 APT_GET    := $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get
 
-.PHONY: test book lab venv lint unit notebooks browser js chromium clean
+.PHONY: test book lab venv lint unit coverage notebooks browser js chromium clean
 
 venv: $(STAMP)
 
@@ -28,8 +28,15 @@ $(STAMP): requirements.txt pyproject.toml
 lint: venv
 	$(BIN)/ruff check bondgraph_teach tests benchmarks tools
 
+# The unit and property tests, and every docstring example of the package (doctests).
 unit: venv
-	$(BIN)/python -m pytest -q -n 2 tests --ignore=tests/test_browser.py
+	$(BIN)/python -m pytest -q -p no:cacheprovider -n 2 --doctest-modules tests bondgraph_teach \
+	    --ignore=tests/test_browser.py
+
+# Line coverage of the package by the unit tests (not part of `make test`).
+coverage: venv
+	$(BIN)/python -m pytest -q -p no:cacheprovider -n 2 --doctest-modules tests bondgraph_teach \
+	    --ignore=tests/test_browser.py --cov=bondgraph_teach --cov-report=term-missing:skip-covered
 
 # Every notebook under book/ in a fresh kernel (live sliders), as the issue asks.
 notebooks: venv
