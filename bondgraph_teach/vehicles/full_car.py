@@ -21,7 +21,16 @@ from ..core.graph import BondGraph
 from .half_car import add_anti_roll_bar
 from .model import VehicleModel
 from .pitch_plane import JAZAR_FULL_CAR, add_lever, add_rotation
-from .quarter_car import _model, add_body, add_corner, corner_info, corner_outputs, suffix
+from .quarter_car import (
+    _model,
+    actuation,
+    add_body,
+    add_corner,
+    corner_info,
+    corner_outputs,
+    declare_actuated,
+    suffix,
+)
 
 #: corner -> (axle, side)
 CORNERS = {"fl": ("f", "l"), "fr": ("f", "r"), "rl": ("r", "l"), "rr": ("r", "r")}
@@ -43,7 +52,8 @@ BODY_ROTATIONS = 2.0
 """How far pitch (up) and roll (down) stand from bounce."""
 
 
-def full_car_7dof(anti_roll_bars: bool = True, **defaults: float) -> VehicleModel:
+def full_car_7dof(anti_roll_bars: bool = True, active: bool = False, semi_active: bool = False,
+                  tyre_dampers: bool = True, **defaults: float) -> VehicleModel:
     """Bounce, pitch and roll of the body (``ms``, ``Iy``, ``Ix``) on four wheel corners.
 
     Parameters: ``ms, Ix, Iy, a, b, tf, tr``; per corner of the front and rear axle
@@ -62,6 +72,11 @@ def full_car_7dof(anti_roll_bars: bool = True, **defaults: float) -> VehicleMode
     reimplementation of the example; the chapter (13, Vehicle Vibrations) is as recalled,
     and the example's number and page were not checked against the book.
 
+    Tyre damping ``ctf``, ``ctr`` (N s/m per wheel) defaults to 0, which gives exactly the
+    model without tyre dampers (``tyre_dampers=False``). ``active=True`` puts a force
+    actuator at each corner (inputs ``F_a_fl`` ... ``F_a_rr``), ``semi_active=True`` a
+    modulated damper (``c_sa_fl`` ...).
+
     Outputs: ``a_body``, ``v_body``, ``a_pitch``, ``v_pitch``, ``a_roll``, ``v_roll`` and
     per corner (suffix ``_fl`` ...) ``susp``, ``tyre``, ``Ft``, ``v_wheel``, ``a_wheel``,
     ``v_body``, ``a_body`` (body point above the corner).
@@ -69,6 +84,7 @@ def full_car_7dof(anti_roll_bars: bool = True, **defaults: float) -> VehicleMode
     >>> [round(float(f), 2) for f in full_car_7dof().linear().natural_frequencies()][:3]
     [0.84, 1.13, 1.48]
     """
+    actuator = actuation(active, semi_active)
     g = BondGraph("full car, 7 DOF", id="full_car_7dof")
     body = add_body(g, "ms", x=0.0, y=0.0, inertia_at=(-1.5, 0.0))
     pitch = add_rotation(g, "pitch", "Iy", "p_theta", (0.0, BODY_ROTATIONS))
@@ -78,12 +94,13 @@ def full_car_7dof(anti_roll_bars: bool = True, **defaults: float) -> VehicleMode
     corners = {}
     for c, (axle, side) in CORNERS.items():
         arm, track = ("a", "tf") if axle == "f" else ("b", "tr")
-        names = {k: f"{k}{axle}" for k in ("mu", "ks", "cs", "kt")}
+        names = {k: f"{k}{axle}" for k in ("mu", "ks", "cs", "kt", "ct")}
+        ct = names["ct"] if tyre_dampers else None
         ahead, left = (1.0 if axle == "f" else -1.0), (1.0 if side == "l" else -1.0)
         x, y = ahead * HALF_WHEELBASE, left * HALF_TRACK
         top = add_corner(g, c, ks=names["ks"], cs=names["cs"], kt=names["kt"],
-                         mu=names["mu"], x=x, mirror=axle == "r", y=y + 3.0 * left,
-                         flip=side == "l")
+                         mu=names["mu"], ct=ct, x=x, mirror=axle == "r", y=y + 3.0 * left,
+                         flip=side == "l", actuator=actuator)
         g.connect(top, body)
         level, across = (x - ahead * LEVER_LEVEL, y), (x, y - left * LEVER_ACROSS)
         pitch_at, roll_at = (level, across) if side == "l" else (across, level)
@@ -93,14 +110,17 @@ def full_car_7dof(anti_roll_bars: bool = True, **defaults: float) -> VehicleMode
         sp, sr = ("+" if pitch_adds else "-"), ("+" if roll_adds else "-")
         velocity = f"p_z/ms {sp} {arm}*p_theta/Iy {sr} {track}/2*p_phi/Ix"
         outputs.update(corner_outputs(c, kt=names["kt"], ks=names["ks"], mu=names["mu"],
-                                      ct=None, body_velocity=velocity))
+                                      ct=ct, body_velocity=velocity, actuator=actuator))
         outputs[f"a_body{suffix(c)}"] = velocity.replace("p_", "dp_")
         corners[c] = corner_info(
             c, axle="front" if axle == "f" else "rear", side="left" if side == "l" else "right",
-            x=(1.0 if axle == "f" else -1.0, arm), y=(0.5 if side == "l" else -0.5, track))
+            x=(1.0 if axle == "f" else -1.0, arm), y=(0.5 if side == "l" else -0.5, track),
+            actuator=actuator)
     values = {"ms": 840.0, "Ix": 820.0, "Iy": 1100.0, "a": 1.4, "b": 1.47, "tf": 1.45,
               "tr": 1.45, "muf": 53.0, "mur": 76.0, "ksf": 10000.0, "ksr": 13000.0,
               "csf": 1000.0, "csr": 1000.0, "ktf": 200000.0, "ktr": 200000.0}
+    if tyre_dampers:
+        values.update(ctf=0.0, ctr=0.0)
     if anti_roll_bars:
         for axle, track in (("f", "tf"), ("r", "tr")):
             ahead = 1.0 if axle == "f" else -1.0
@@ -109,16 +129,19 @@ def full_car_7dof(anti_roll_bars: bool = True, **defaults: float) -> VehicleMode
                               (x, 0.0), reach=(0.0, -1.3), spring=(-ahead * 1.4, 0.0))
             values[f"karb{axle}"] = 0.0
             outputs[f"arb_twist_{axle}"] = f"q_arb{axle}"
+    inputs = declare_actuated(g, ["v_rfl", "v_rfr", "v_rrl", "v_rrr"], list(CORNERS),
+                              actuator, values)
     return _model(
         "full_car_7dof", g, values, defaults, outputs,
         positive=("ms", "Ix", "Iy", "a", "b", "tf", "tr", "muf", "mur", "ksf", "ksr", "ktf",
                   "ktr"),
-        nonnegative=("csf", "csr", "karbf", "karbr"),
+        nonnegative=("csf", "csr", "ctf", "ctr", "karbf", "karbr"),
         citation=JAZAR_FULL_CAR + " Centre of mass on the centre line (tf = tr = 1.45 m); "
         "csf = csr = 1000 N s/m and karbf = karbr = 0 are typical values, not from the table.",
-        inputs=("v_rfl", "v_rfr", "v_rrl", "v_rrr"),
+        inputs=inputs,
         info={"kind": "ride", "dof": 7, "body": "body", "body_mass": "ms",
               "corners": corners, "front": ["fl", "fr"], "rear": ["rl", "rr"],
+              "actuation": actuator,
               "wheelbase": ("a", "b"),
               "angular": {"pitch": ("a_pitch", "v_pitch"), "roll": ("a_roll", "v_roll")},
               "wheels": {c: f"wheel{suffix(c)}" for c in CORNERS},

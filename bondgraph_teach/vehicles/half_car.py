@@ -25,7 +25,16 @@ from __future__ import annotations
 from ..core.graph import BondGraph
 from .model import VehicleModel
 from .pitch_plane import JAZAR_FULL_CAR, add_lever, add_rotation
-from .quarter_car import _model, add_body, add_corner, corner_info, corner_outputs, suffix
+from .quarter_car import (
+    _model,
+    actuation,
+    add_body,
+    add_corner,
+    corner_info,
+    corner_outputs,
+    declare_actuated,
+    suffix,
+)
 
 
 def add_anti_roll_bar(g: BondGraph, name: str, left: str, right: str, karb: str, track: str,
@@ -60,7 +69,8 @@ def add_anti_roll_bar(g: BondGraph, name: str, left: str, right: str, karb: str,
 
 
 def half_car_roll_4dof(asymmetric: bool = False, anti_roll_bar: bool = True,
-                       **defaults: float) -> VehicleModel:
+                       active: bool = False, semi_active: bool = False,
+                       tyre_dampers: bool = True, **defaults: float) -> VehicleModel:
     """Bounce and roll of the body ``ms``, ``Ix`` on a left and a right wheel (track ``t``).
 
     Parameters: ``ms, Ix, t`` and, per side, ``mu, ks, cs, kt``, and ``karb`` (anti-roll
@@ -74,16 +84,24 @@ def half_car_roll_4dof(asymmetric: bool = False, anti_roll_bar: bool = True,
     ks = 10000 N/m, kt = 200000 N/m per wheel. Not from the table: cs = 1000 N s/m (typical)
     and karb = 0 (the example has no bar; passenger cars have some 10-40 kN m/rad per axle).
 
+    Tyre damping ``ct`` (per side, N s/m; ``ct_l``, ``ct_r`` when asymmetric) defaults to
+    0, which gives exactly the model without tyre dampers (``tyre_dampers=False``).
+    ``active=True`` puts a force actuator (inputs ``F_a_l``, ``F_a_r``) and
+    ``semi_active=True`` a modulated damper (``c_sa_l``, ``c_sa_r``) across each suspension.
+
     Outputs: ``a_body``, ``v_body``, ``a_roll``, ``v_roll`` and per side (``_l``, ``_r``)
     ``susp``, ``tyre``, ``Ft``, ``v_wheel``, ``a_wheel``, ``v_body``, ``a_body``.
 
     >>> sorted(half_car_roll_4dof(asymmetric=True).defaults)[:4]
-    ['Ix', 'cs_l', 'cs_r', 'karb']
+    ['Ix', 'cs_l', 'cs_r', 'ct_l']
     """
+    actuator = actuation(active, semi_active)
     g = BondGraph("roll-plane half car, 4 DOF", id="half_car_roll_4dof")
     body = add_body(g, "ms", x=0.0, y=5.0)
     roll = add_rotation(g, "roll", "Ix", "p_phi", (0.0, 6.5))
     per_side = {"mu": 53.0, "ks": 10000.0, "cs": 1000.0, "kt": 200000.0}
+    if tyre_dampers:
+        per_side["ct"] = 0.0
     values = {"ms": 420.0, "Ix": 410.0, "t": 1.45}
     outputs = {"a_body": "dp_z/ms", "v_body": "p_z/ms", "a_roll": "dp_phi/Ix",
                "v_roll": "p_phi/Ix"}
@@ -92,32 +110,35 @@ def half_car_roll_4dof(asymmetric: bool = False, anti_roll_bar: bool = True,
     for side, adds, x in (("l", True, -4.0), ("r", False, 4.0)):
         name = {k: f"{k}_{side}" if asymmetric else k for k in per_side}
         values.update({name[k]: v for k, v in per_side.items()})
+        ct = name.get("ct")
         top = add_corner(g, side, ks=name["ks"], cs=name["cs"], kt=name["kt"],
-                         mu=name["mu"], x=x, mirror=side == "r")
+                         mu=name["mu"], ct=ct, x=x, mirror=side == "r", actuator=actuator)
         g.connect(top, body)
         add_lever(g, f"TF_roll{suffix(side)}", roll, top, "t/2", adds, (x * 0.6, 5.8))
         sign = "+" if adds else "-"
         outputs.update(corner_outputs(side, kt=name["kt"], ks=name["ks"], mu=name["mu"],
-                                      ct=None, body_velocity=f"p_z/ms {sign} t/2*p_phi/Ix"))
+                                      ct=ct, body_velocity=f"p_z/ms {sign} t/2*p_phi/Ix",
+                                      actuator=actuator))
         outputs[f"a_body{suffix(side)}"] = f"dp_z/ms {sign} t/2*dp_phi/Ix"
         corners[side] = corner_info(side, side="left" if side == "l" else "right",
-                                    y=(0.5 if adds else -0.5, "t"))
+                                    y=(0.5 if adds else -0.5, "t"), actuator=actuator)
     if anti_roll_bar:
         add_anti_roll_bar(g, "arb", "l", "r", "karb", "t", (0.0, 1.9), (2.5, 0.0),
                           (0.0, -1.0))
         values["karb"] = 0.0
         outputs["arb_twist"] = "q_arb"
     side_names = [k for k in values if k[:2] in ("mu", "ks", "kt")]
+    inputs = declare_actuated(g, ["v_rl", "v_rr"], ["l", "r"], actuator, values)
     return _model(
         "half_car_roll_4dof", g, values, defaults, outputs,
         positive=("ms", "Ix", "t", *side_names),
-        nonnegative=tuple(k for k in values if k.startswith(("cs", "karb"))),
+        nonnegative=tuple(k for k in values if k.startswith(("cs", "ct", "karb"))),
         citation=JAZAR_FULL_CAR + " Half-car values: half the body's mass and roll inertia, "
         "front wheel values, t = b1 + b2; cs = 1000 N s/m and karb = 0 are typical values, "
         "not from the table.",
-        inputs=("v_rl", "v_rr"),
+        inputs=inputs,
         info={"kind": "ride", "dof": 4, "body": "body", "body_mass": "ms",
-              "corners": corners, "front": ["l", "r"], "rear": [],
+              "corners": corners, "front": ["l", "r"], "rear": [], "actuation": actuator,
               "angular": {"roll": ("a_roll", "v_roll")},
               "wheels": {"l": "wheel_l", "r": "wheel_r"},
               "asymmetric": asymmetric, "anti_roll_bar": anti_roll_bar},

@@ -17,7 +17,16 @@ from __future__ import annotations
 
 from ..core.graph import BondGraph
 from .model import VehicleModel
-from .quarter_car import _model, add_body, add_corner, corner_info, corner_outputs, suffix
+from .quarter_car import (
+    _model,
+    actuation,
+    add_body,
+    add_corner,
+    corner_info,
+    corner_outputs,
+    declare_actuated,
+    suffix,
+)
 
 JAZAR_FULL_CAR = (
     "R. N. Jazar, Vehicle Dynamics: Theory and Application, Springer, 2008, ch. 13 "
@@ -61,7 +70,8 @@ def add_rotation(g: BondGraph, name: str, inertia: str, state: str,
     return f"J1_{name}"
 
 
-def pitch_plane_4dof(**defaults: float) -> VehicleModel:
+def pitch_plane_4dof(active: bool = False, semi_active: bool = False, tyre_dampers: bool = True,
+                     **defaults: float) -> VehicleModel:
     """Bounce and pitch of the body ``ms``, ``Iy`` on front and rear axles (each a quarter
     car with the axle's two wheels, springs, dampers and tyres lumped).
 
@@ -76,6 +86,12 @@ def pitch_plane_4dof(**defaults: float) -> VehicleModel:
     example's table: csf = csr = 2*1000 N s/m are typical values (body bounce damping ratio
     about 0.25).
 
+    Tyre damping ``ctf``, ``ctr`` (N s/m per axle) defaults to 0, which gives exactly the
+    model without tyre dampers (``tyre_dampers=False``). ``active=True`` puts a force
+    actuator (inputs ``F_a_f``, ``F_a_r``) and ``semi_active=True`` a modulated damper
+    (``c_sa_f``, ``c_sa_r``) across each axle's suspension (see
+    :func:`~bondgraph_teach.vehicles.quarter_car.add_corner`).
+
     Outputs: ``a_body``, ``v_body`` (centre of mass), ``a_pitch``, ``v_pitch`` (rad/s^2,
     rad/s), and per axle (suffix ``_f``, ``_r``) ``susp``, ``tyre``, ``Ft``, ``v_wheel``,
     ``a_wheel``, ``v_body`` and ``a_body`` of the body point above the axle.
@@ -84,36 +100,43 @@ def pitch_plane_4dof(**defaults: float) -> VehicleModel:
     >>> [s.name for s in m.equations().inputs]
     ['v_rf', 'v_rr']
     """
+    actuator = actuation(active, semi_active)
     g = BondGraph("pitch-plane car, 4 DOF", id="pitch_plane_4dof")
     body = add_body(g, "ms", x=0.0, y=4.5)
     pitch = add_rotation(g, "pitch", "Iy", "p_theta", (0.0, 6.0))
-    corners = {"f": ("a", False, 3.5, "muf", "ksf", "csf", "ktf"),
-               "r": ("b", True, -3.5, "mur", "ksr", "csr", "ktr")}
+    corners = {"f": ("a", False, 3.5, "muf", "ksf", "csf", "ktf", "ctf"),
+               "r": ("b", True, -3.5, "mur", "ksr", "csr", "ktr", "ctr")}
     outputs = {"a_body": "dp_z/ms", "v_body": "p_z/ms", "a_pitch": "dp_theta/Iy",
                "v_pitch": "p_theta/Iy"}
     info_corners = {}
-    for c, (arm, adds, x, mu, ks, cs, kt) in corners.items():  # wheels outside, springs inside
-        top = add_corner(g, c, ks=ks, cs=cs, kt=kt, mu=mu, x=x, mirror=x > 0)
+    for c, (arm, adds, x, mu, ks, cs, kt, ct) in corners.items():  # wheels out, springs in
+        ct = ct if tyre_dampers else None
+        top = add_corner(g, c, ks=ks, cs=cs, kt=kt, mu=mu, ct=ct, x=x, mirror=x > 0,
+                         actuator=actuator)
         g.connect(top, body)
         add_lever(g, f"TF_pitch{suffix(c)}", pitch, top, arm, adds, (x * 0.6, 5.3))
         sign = "+" if adds else "-"
-        outputs.update(corner_outputs(c, kt=kt, ks=ks, mu=mu, ct=None,
+        outputs.update(corner_outputs(c, kt=kt, ks=ks, mu=mu, ct=ct, actuator=actuator,
                                       body_velocity=f"p_z/ms {sign} {arm}*p_theta/Iy"))
         outputs[f"a_body{suffix(c)}"] = f"dp_z/ms {sign} {arm}*dp_theta/Iy"
         info_corners[c] = corner_info(c, axle="front" if c == "f" else "rear",
-                                      x=(1.0, arm) if c == "f" else (-1.0, arm))
+                                      x=(1.0, arm) if c == "f" else (-1.0, arm),
+                                      actuator=actuator)
     values = {"ms": 840.0, "Iy": 1100.0, "a": 1.4, "b": 1.47, "muf": 106.0, "mur": 152.0,
               "ksf": 20000.0, "ksr": 26000.0, "csf": 2000.0, "csr": 2000.0,
               "ktf": 400000.0, "ktr": 400000.0}
+    if tyre_dampers:
+        values.update(ctf=0.0, ctr=0.0)
+    inputs = declare_actuated(g, ["v_rf", "v_rr"], list(corners), actuator, values)
     return _model(
         "pitch_plane_4dof", g, values, defaults, outputs,
         positive=("ms", "Iy", "a", "b", "muf", "mur", "ksf", "ksr", "ktf", "ktr"),
-        nonnegative=("csf", "csr"),
+        nonnegative=("csf", "csr", "ctf", "ctr"),
         citation=JAZAR_FULL_CAR + " Pitch-plane values: axle sums of that example; "
         "damping csf = csr = 2000 N s/m per axle is a typical value, not from the table.",
-        inputs=("v_rf", "v_rr"),
+        inputs=inputs,
         info={"kind": "ride", "dof": 4, "body": "body", "body_mass": "ms",
-              "corners": info_corners, "front": ["f"], "rear": ["r"],
+              "corners": info_corners, "front": ["f"], "rear": ["r"], "actuation": actuator,
               "wheelbase": ("a", "b"), "angular": {"pitch": ("a_pitch", "v_pitch")},
               "wheels": {"f": "wheel_f", "r": "wheel_r"}},
     )

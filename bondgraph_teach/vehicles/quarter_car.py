@@ -22,6 +22,7 @@ the suspension force; the body side is joined to it.
 
 from __future__ import annotations
 
+from ..core.errors import GraphError
 from ..core.graph import BondGraph
 from .model import VehicleModel
 
@@ -45,11 +46,14 @@ RIDE_DESCRIPTION = {
     "Iy": "body pitch inertia about the centre of mass",
     "a": "centre of mass to front axle", "b": "centre of mass to rear axle",
     "t": "track width", "karb": "anti-roll bar stiffness (torque per relative roll of body "
-    "and axle)",
+    "and axle)", "c_sa": "semi-active damper coefficient (the control input)",
 }
 
 #: parameters that come per axle (``ksf``, ``ksr``...) or per side (``ks_l``, ``ks_r``)
-_PER_WHEEL = ("mu", "ks", "cs", "kt", "karb", "t")
+_PER_WHEEL = ("mu", "ks", "cs", "kt", "ct", "karb", "t")
+
+#: what ``actuator=`` may be: none, a force source (active) or a modulated damper
+ACTUATORS = ("", "active", "semi_active")
 
 
 def describe(name: str) -> tuple[str | None, str | None]:
@@ -91,6 +95,7 @@ def add_corner(
     mirror: bool = False,
     y: float = 0.0,
     flip: bool = False,
+    actuator: str = "",
 ) -> str:
     """Add one wheel corner (road, tyre, wheel, suspension) drawn in a column at ``x``, the
     road at height ``y`` and the suspension three steps above it: springs and dampers to the
@@ -102,6 +107,13 @@ def add_corner(
     (wheel), ``q_s<corner>`` (suspension) and the input is ``v_r<corner>``. Returns the id
     of the suspension 0-junction: bonds from it to the body carry the body-point velocity
     and the suspension force (positive pushing the body up).
+
+    ``actuator="active"`` adds ``Se: F_a<s>`` on the suspension's 1-junction (the relative
+    velocity of wheel and body), the bond pointing into the source: ``F_a`` adds to the
+    spring and damper forces (+ pushes body up and wheel down) and the power the actuator
+    *delivers* is ``-F_a * dq_s/dt``. ``actuator="semi_active"`` adds a modulated damper
+    ``R: c_sa<s>`` there instead: its coefficient is the control input, and it can only
+    dissipate (``c_sa * (dq_s/dt)^2 >= 0``) whatever the controller asks.
 
     >>> g = BondGraph("corner")
     >>> add_corner(g, "f", ks="ksf", cs="csf", kt="ktf", mu="muf")
@@ -132,7 +144,31 @@ def add_corner(
     g.chain(f"J0_tyre{s}", f"J1_wheel{s}", f"wheel{s}")
     g.chain(f"J1_wheel{s}", f"J0_susp{s}", f"J1_susp{s}", f"spring{s}")
     g.connect(f"J1_susp{s}", f"damper{s}")
+    _add_actuator(g, corner, actuator, at(1.0, 3.85))
     return f"J0_susp{s}"
+
+
+def actuator_name(corner: str, actuator: str) -> str:
+    """The input (active: ``F_a<s>``) or modulated coefficient (``c_sa<s>``) of a corner.
+
+    >>> actuator_name("fl", "active"), actuator_name("", "semi_active")
+    ('F_a_fl', 'c_sa')
+    """
+    return {"active": "F_a", "semi_active": "c_sa"}[actuator] + suffix(corner)
+
+
+def _add_actuator(g: BondGraph, corner: str, actuator: str, pos: tuple[float, float]) -> None:
+    if actuator not in ACTUATORS:
+        raise GraphError(f"corner {corner or 'of the quarter car'}: actuator must be one of "
+                         f"{ACTUATORS}, got {actuator!r}")
+    if not actuator:
+        return
+    s, name = suffix(corner), actuator_name(corner, actuator)
+    if actuator == "active":
+        g.add("Se", name, id=f"actuator{s}", label=f"Se: {name}", pos=pos)
+    else:
+        g.add("R", name, id=f"actuator{s}", label=f"R: {name}", pos=pos)
+    g.connect(f"J1_susp{s}", f"actuator{s}")
 
 
 def add_body(g: BondGraph, mass: str, x: float = 0.0, y: float = 4.0,
@@ -147,13 +183,14 @@ def add_body(g: BondGraph, mass: str, x: float = 0.0, y: float = 4.0,
 
 
 def corner_outputs(corner: str, *, kt: str, ks: str, mu: str, ct: str | None,
-                   body_velocity: str) -> dict[str, str]:
+                   body_velocity: str, actuator: str = "") -> dict[str, str]:
     """Named outputs of one corner (expressions in states and inputs).
 
     ``susp`` suspension travel (compression +), ``tyre`` tyre deflection (compression +),
     ``Ft`` dynamic tyre force (N, + pushing the wheel up), ``v_wheel``/``a_wheel`` wheel
     velocity and acceleration, ``v_body``/``a_body`` of the body point above the corner
-    (for the quarter car, the body itself).
+    (for the quarter car, the body itself). With an actuator also ``v_susp`` (the
+    suspension's compression rate, the actuator's flow) and, active, ``F_a`` (its force).
     """
     s = suffix(corner)
     tyre_force = f"{kt}*q_t{corner}"
@@ -168,11 +205,15 @@ def corner_outputs(corner: str, *, kt: str, ks: str, mu: str, ct: str | None,
     }
     if corner:
         out[f"v_body{s}"] = body_velocity
+    if actuator:
+        out[f"v_susp{s}"] = f"dq_s{corner}"
+    if actuator == "active":
+        out[f"F_a{s}"] = f"F_a{s}"
     return out
 
 
 def corner_info(corner: str, *, axle: str = "", side: str = "", x: tuple = (0.0, ""),
-                y: tuple = (0.0, ""), tyre: bool = True) -> dict:
+                y: tuple = (0.0, ""), tyre: bool = True, actuator: str = "") -> dict:
     """What the analyses need to know about a corner: names of its input and outputs, and
     where it is: ``x`` ahead of and ``y`` left of the centre of mass, each as
     ``(coefficient, parameter name)`` (``(-1.0, "b")`` is -b; ``(0.0, "")`` is 0)."""
@@ -185,6 +226,8 @@ def corner_info(corner: str, *, axle: str = "", side: str = "", x: tuple = (0.0,
     if tyre:
         info.update({"tyre": f"tyre{s}", "Ft": f"Ft{s}", "v_wheel": f"v_wheel{s}",
                      "a_wheel": f"a_wheel{s}"})
+    if actuator:
+        info.update({"actuator": actuator_name(corner, actuator), "v_susp": f"v_susp{s}"})
     return info
 
 
@@ -235,7 +278,8 @@ def quarter_car_1dof(**defaults: float) -> VehicleModel:
     )
 
 
-def quarter_car_2dof(**defaults: float) -> VehicleModel:
+def quarter_car_2dof(active: bool = False, semi_active: bool = False,
+                     **defaults: float) -> VehicleModel:
     """Body ``ms`` on suspension ``ks``, ``cs``; wheel ``mu`` on tyre ``kt``, ``ct``; road
     velocity ``v_r`` (flow source). States ``p_z`` (body), ``p_u`` (wheel), ``q_s``
     (suspension compression), ``q_t`` (tyre compression).
@@ -251,33 +295,69 @@ def quarter_car_2dof(**defaults: float) -> VehicleModel:
     follow from the deflections: wheel = road - ``tyre``, body = road - ``tyre`` - ``susp``
     (see :func:`bondgraph_teach.vehicles.analysis.road_response`).
 
+    ``active=True`` adds a force actuator (input ``F_a``, output ``v_susp``), and
+    ``semi_active=True`` a modulated damper ``R: c_sa`` (parameter ``c_sa``, default 0)
+    across the suspension; see :func:`add_corner`.
+
     >>> eq = quarter_car_2dof().equations()
     >>> [s.name for s in eq.states]
     ['q_t', 'p_u', 'q_s', 'p_z']
+    >>> quarter_car_2dof(active=True).equations().inputs
+    [v_r, F_a]
     """
+    actuator = actuation(active, semi_active)
     g = BondGraph("quarter car, 2 DOF", id="quarter_car_2dof")
-    top = add_corner(g, "", ks="ks", cs="cs", kt="kt", mu="mu", ct="ct")
+    top = add_corner(g, "", ks="ks", cs="cs", kt="kt", mu="mu", ct="ct", actuator=actuator)
     body = add_body(g, "ms")
     g.connect(top, body)
     values = {"ms": 300.0, "mu": 60.0, "ks": 16000.0, "cs": 1000.0, "kt": 190000.0,
               "ct": 0.0}
     outputs = {"a_body": "dp_z/ms", "v_body": "p_z/ms"}
     outputs.update(corner_outputs("", kt="kt", ks="ks", mu="mu", ct="ct",
-                                  body_velocity="p_z/ms"))
+                                  body_velocity="p_z/ms", actuator=actuator))
+    inputs = declare_actuated(g, ["v_r"], [""], actuator, values)
     return _model(
         "quarter_car_2dof", g, values, defaults, outputs,
-        positive=("ms", "mu", "ks", "kt"), nonnegative=("cs", "ct"),
-        citation=QUARTER_CAR_CITATION, inputs=("v_r",),
+        positive=("ms", "mu", "ks", "kt"), nonnegative=("cs", "ct", "c_sa"),
+        citation=QUARTER_CAR_CITATION, inputs=inputs,
         info={"kind": "ride", "dof": 2, "body": "body", "body_mass": "ms",
-              "corners": {"": corner_info("")},
-              "front": [""], "rear": [], "angular": {}, "wheels": {"": "wheel"}},
+              "corners": {"": corner_info("", actuator=actuator)},
+              "front": [""], "rear": [], "angular": {}, "wheels": {"": "wheel"},
+              "actuation": actuator},
     )
+
+
+def actuation(active: bool, semi_active: bool) -> str:
+    """``"active"``, ``"semi_active"`` or ``""`` from a builder's two switches.
+
+    >>> actuation(False, True)
+    'semi_active'
+    """
+    if active and semi_active:
+        raise GraphError("a corner has either a force actuator (active=True) or a modulated "
+                         "damper (semi_active=True), not both")
+    return "active" if active else "semi_active" if semi_active else ""
+
+
+def declare_actuated(g: BondGraph, road_inputs: list[str], corners: list[str],
+                     actuator: str, values: dict[str, float]) -> tuple[str, ...]:
+    """Declare the graph's inputs (roads, then active forces) and add the semi-active
+    coefficients (default 0) to ``values``; returns the inputs."""
+    names = [actuator_name(c, actuator) for c in corners] if actuator else []
+    inputs = list(road_inputs) + (names if actuator == "active" else [])
+    if actuator == "semi_active":
+        values.update({n: 0.0 for n in names})
+    if actuator:
+        g.declare_inputs(*inputs)
+    return tuple(inputs)
 
 
 def _model(name, graph, values, overrides, outputs, *, positive, nonnegative, citation,
            inputs, info) -> VehicleModel:
     """A VehicleModel whose defaults are ``values`` updated (and checked) with ``overrides``."""
     described = {k: describe(k) for k in values}
+    nonnegative = tuple(k for k in nonnegative if k in values) + tuple(
+        k for k in values if k.startswith("c_sa") and k not in nonnegative)
     model = VehicleModel(
         name, graph, dict(values), outputs=outputs, positive=tuple(positive),
         nonnegative=tuple(nonnegative),
