@@ -16,7 +16,8 @@ from bondgraph_teach.core.values import as_finite_array, as_number, parameter_va
 @pytest.mark.parametrize(
     "value, expected",
     [(300, 300.0), (2.5, 2.5), (np.float32(0.5), 0.5), (np.int64(7), 7.0),
-     (np.array(2.0), 2.0), (sp.Rational(1, 4), 0.25), (sp.pi, math.pi), (1e-320, 1e-320)],
+     (np.array(2.0), 2.0), (sp.Rational(1, 4), 0.25), (sp.pi, math.pi), (0.0, 0.0),
+     (2.3e-308, 2.3e-308)],
 )
 def test_reals_of_every_kind_become_floats(value, expected):
     number = as_number(value, "ms")
@@ -28,7 +29,8 @@ def test_reals_of_every_kind_become_floats(value, expected):
     [(True, "boolean"), (np.bool_(False), "boolean"), ("300", "text"), (b"3", "text"),
      (1j, "complex"), (sp.I, "real number"), (sp.zoo, "real number"), (None, "real number"),
      ([1.0], "real number"), (sp.Symbol("x"), "real number"), (float("nan"), "finite"),
-     (float("inf"), "finite"), (-np.inf, "finite"), (sp.oo, "finite"), (10**400, "too large")],
+     (float("inf"), "finite"), (-np.inf, "finite"), (sp.oo, "finite"), (10**400, "too large"),
+     (1e-320, "reciprocal overflows"), (-5e-324, "smallest normal float")],
 )
 def test_non_numbers_and_non_finite_values_are_refused_naming_the_parameter(value, words):
     with pytest.raises(ParameterError, match=words) as caught:
@@ -74,5 +76,8 @@ def test_parameter_values_reports_missing_unknown_and_repeated_together():
     assert text.startswith("simulate: missing value for parameter(s) kt")
     assert "unknown parameter(s) v_r (an input, give it in inputs=)" in text
     assert "ms given twice" in text
-    with pytest.raises(ParameterError, match="ms must be a number, got the boolean"):
+    with pytest.raises(ParameterError, match="parameter ms must be a number, got the boolean"):
         parameter_values([ms], {"ms": True})
+    with pytest.raises(ParameterError, match="parameter ms must be finite") as caught:
+        parameter_values([ms], {ms: float("inf")}, "linear")
+    assert caught.value.parameter == "ms"

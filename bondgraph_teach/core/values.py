@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import sys
 from collections.abc import Iterable, Mapping
 from typing import Any
 
@@ -68,12 +69,14 @@ def as_number(
     nonnegative: bool = False,
     where: str = "",
     unit: str = "",
+    label: str = "",
 ) -> float:
     """``value`` as a finite float, or a :class:`ParameterError` naming ``name`` (and ``where``).
 
     Accepts Python and NumPy reals and real SymPy numbers; refuses ``bool``, strings, complex
-    numbers, NaN and +-inf. ``positive`` / ``nonnegative`` add the sign the physics needs;
-    ``unit`` is shown after the value in the message.
+    numbers, NaN and +-inf, and nonzero numbers below the smallest normal float (their
+    reciprocal overflows). ``positive`` / ``nonnegative`` add the sign the physics needs;
+    ``unit`` is shown after the value in the message, ``label`` (default ``name``) before it.
 
     >>> as_number(np.float32(0.5), "c")
     0.5
@@ -81,18 +84,25 @@ def as_number(
     Traceback (most recent call last):
     ...
     bondgraph_teach.core.errors.ParameterError: ms must be positive, got -300.0 kg
-    >>> as_number(float("inf"), "ms")
+    >>> as_number(float("inf"), "ms", label="parameter ms")
     Traceback (most recent call last):
     ...
-    bondgraph_teach.core.errors.ParameterError: ms must be finite, got inf
+    bondgraph_teach.core.errors.ParameterError: parameter ms must be finite, got inf
     """
-    number = _real(value, name, where)
+    label = label or name
+    number = _real(value, label, where)
     if not math.isfinite(number):
-        raise _refuse(f"{name} must be finite, got {number!r}{unit}", name, where)
+        raise _refuse(f"{label} must be finite, got {number!r}{unit}", name, where)
     if positive and number <= 0.0:
-        raise _refuse(f"{name} must be positive, got {number!r}{unit}", name, where)
+        raise _refuse(f"{label} must be positive, got {number!r}{unit}", name, where)
     if nonnegative and number < 0.0:
-        raise _refuse(f"{name} must not be negative, got {number!r}{unit}", name, where)
+        raise _refuse(f"{label} must not be negative, got {number!r}{unit}", name, where)
+    if 0.0 < abs(number) < sys.float_info.min:
+        raise _refuse(
+            f"{label} = {number!r}{unit} is below the smallest normal float "
+            f"({sys.float_info.min:.3g}): its reciprocal overflows; use 0 or a larger value",
+            name, where,
+        )
     return number
 
 
@@ -182,4 +192,4 @@ def parameter_values(
         raise _refuse(
             "; ".join(parts) + f" (parameters: {', '.join(names) or 'none'})", first, where
         )
-    return [as_number(given[n], n, where=where) for n in names]
+    return [as_number(given[n], n, where=where, label=f"parameter {n}") for n in names]
