@@ -4,6 +4,9 @@ A graph is drawn as a :class:`GraphSpec` (plain tuples), so that the same graph 
 built with its elements and bonds added in any order:
 
 * a random tree of 0- and 1-junctions; some tree edges pass through a TF or a GY;
+* with ``rings`` > 0, up to that many extra links between junctions (bonds, TFs or GYs) that
+  close rings of junctions, so that the procedure meets algebraic loops, hidden derivative
+  causality and internal bonds it must choose;
 * one-ports I, C, R, Se, Sf hung on the junctions (every junction has a bond);
 * every bond has a random power direction.
 
@@ -68,8 +71,10 @@ def graph_specs(
     max_one_ports: int = 3,
     sources: bool = True,
     two_ports: bool = True,
+    rings: int = 0,
 ) -> GraphSpec:
-    """A random tree of junctions with two-ports between some and one-ports attached."""
+    """A random tree of junctions (plus up to ``rings`` links closing rings), with two-ports
+    between some junctions and one-ports attached."""
     n = draw(st.integers(1, max_junctions))
     elements = [ElementSpec(f"J{i}", draw(st.sampled_from("01")), None) for i in range(n)]
     bonds: list[BondSpec] = []
@@ -78,17 +83,22 @@ def graph_specs(
         src, dst = (a, b) if forward else (b, a)
         bonds.append(BondSpec(f"b{len(bonds) + 1}", src, dst, port))
 
-    for child in range(1, n):
-        parent = draw(st.integers(0, child - 1))
-        link = draw(st.sampled_from(("bond", "bond", "TF", "GY") if two_ports else ("bond",)))
-        a, b = f"J{parent}", f"J{child}"
-        if link == "bond":
+    def link(a: str, b: str, name: str) -> None:
+        kind = draw(st.sampled_from(("bond", "bond", "TF", "GY") if two_ports else ("bond",)))
+        if kind == "bond":
             bond(a, b, draw(st.booleans()))
-            continue
-        tp = f"{link}{child}"
-        elements.append(ElementSpec(tp, link, f"{PARAMETER_STEM[link]}{child}"))
+            return
+        tp = f"{kind}{name}"
+        elements.append(ElementSpec(tp, kind, f"{PARAMETER_STEM[kind]}{name}"))
         bond(a, tp, draw(st.booleans()), port=1)
         bond(tp, b, draw(st.booleans()), port=2)
+
+    for child in range(1, n):
+        link(f"J{draw(st.integers(0, child - 1))}", f"J{child}", str(child))
+    if n > 1:
+        for k in range(draw(st.integers(0, rings))):
+            a, b = draw(st.lists(st.integers(0, n - 1), min_size=2, max_size=2, unique=True))
+            link(f"J{a}", f"J{b}", f"r{k}")
     types = ONE_PORT_TYPES if sources else tuple(t for t in ONE_PORT_TYPES if t[0] != "S")
     count = 0
     for j in range(n):

@@ -1,24 +1,31 @@
 """Property tests of the causality procedure on random valid bond graphs.
 
-The graphs are random trees of junctions with TF/GY between some and one-ports attached
-(:mod:`strategies`). Graphs whose sources conflict are checked separately; the other
-properties are checked on the graphs that have a causal assignment. An independent
-brute-force search over all stroke patterns tells which graphs have one.
+The graphs are random trees of junctions with TF/GY between some and one-ports attached,
+and the same with extra links closing rings of junctions (:mod:`strategies`): on those the
+procedure meets algebraic loops, hidden derivative causality, R reversals and internal bonds.
+Graphs whose sources conflict are checked separately; the other properties are checked on the
+graphs that have a causal assignment. An independent brute-force search over all stroke
+patterns tells which graphs have one, and how many storage elements can be integral.
 """
 
 from __future__ import annotations
 
 from unittest import mock
 
+import pytest
 from hypothesis import HealthCheck, assume, event, given, settings
+from hypothesis import strategies as st
 from strategies import graph_specs, spec_and_orders
 
 import bondgraph_teach as bgt
-from bondgraph_teach.causality import assign_causality, find_causal_loops
-from bondgraph_teach.causality import procedure as causality
+from bondgraph_teach.causality import RULES, assign_causality, find_causal_loops
+from bondgraph_teach.causality import loops as causality
 
 SETTINGS = settings(max_examples=60, deadline=None,
                     suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
+TREES = graph_specs()
+RINGS = graph_specs(max_junctions=5, max_one_ports=2, rings=2)
+BOTH = st.one_of(TREES, RINGS)
 
 
 def causality_or_none(graph):
@@ -102,7 +109,7 @@ def all_valid_patterns(graph):
 
 # -- properties ------------------------------------------------------------------------------
 @SETTINGS
-@given(graph_specs())
+@given(BOTH)
 def test_every_assignment_obeys_the_rules(spec):
     graph = spec.build()
     result = causality_or_none(graph)
@@ -114,11 +121,12 @@ def test_every_assignment_obeys_the_rules(spec):
     assert not set(result.integral) & set(result.derivative)
     assert set(result.r_causality) == {e.id for e in graph.elements_of("R")}
     assert set(result.arbitrary) <= set(result.r_causality)
-    assert result.causal_loops == [], "a tree of junctions has no causal loop"
+    if causality.junction_structure_is_forest(graph):
+        assert result.causal_loops == [], "a tree of junctions has no causal loop"
 
 
 @SETTINGS
-@given(graph_specs())
+@given(BOTH)
 def test_trace_has_one_step_per_bond_and_the_final_check(spec):
     graph = spec.build()
     result = causality_or_none(graph)
@@ -129,7 +137,7 @@ def test_trace_has_one_step_per_bond_and_the_final_check(spec):
     assert sorted(s.bond for s in trace[:-1]) == sorted(graph.bonds)
     assert trace[-1].rule == "causal loop check" and trace[-1].bond is None
     assert [s.index for s in trace] == list(range(1, len(trace) + 1))
-    assert {s.rule for s in trace} <= set(causality.RULES)
+    assert {s.rule for s in trace} <= set(RULES)
     assert result.strokes_after(len(trace)) == result.strokes
     assert result.strokes_after(0) == {}
     for step in trace[:-1]:
@@ -137,8 +145,10 @@ def test_trace_has_one_step_per_bond_and_the_final_check(spec):
 
 
 @SETTINGS
-@given(spec_and_orders())
-def test_integral_count_does_not_depend_on_the_order_of_construction(case):
+@pytest.mark.parametrize("rings", [0, 2])
+@given(case=st.data())
+def test_integral_count_does_not_depend_on_the_order_of_construction(rings, case):
+    case = case.draw(spec_and_orders(rings=rings, max_junctions=6 - rings))
     spec, element_order, bond_order = case
     first = causality_or_none(spec.build())
     permuted = causality_or_none(spec.build(element_order, bond_order))
@@ -150,10 +160,11 @@ def test_integral_count_does_not_depend_on_the_order_of_construction(case):
 
 @settings(max_examples=100, deadline=None,
           suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
-@given(graph_specs())
+@given(BOTH)
 def test_against_a_brute_force_search(spec):
-    """A conflict is raised exactly when no stroke pattern obeys the rules, and the
-    procedure puts as many storage elements in integral causality as any pattern can."""
+    """A conflict is raised exactly when no stroke pattern obeys the rules; a causal loop is
+    reported exactly when every pattern has one; and the procedure puts as many storage
+    elements in integral causality as any pattern without a causal loop can."""
     graph = spec.build()
     patterns = list(all_valid_patterns(graph))
     for p in patterns[:3]:
@@ -161,9 +172,12 @@ def test_against_a_brute_force_search(spec):
     result = causality_or_none(graph)
     assert (result is None) == (not patterns)
     if result is not None:
-        best = max(len(storage_in_integral(graph, p)) for p in patterns)
+        loop_free = [p for p in patterns if not find_causal_loops(graph, p)]
+        assert bool(result.causal_loops) == (not loop_free)
+        best = max(len(storage_in_integral(graph, p)) for p in loop_free or patterns)
         assert len(result.integral) == best
         event(f"{len(result.derivative)} in derivative causality")
+        event("causal loop" if result.causal_loops else "no causal loop")
 
 
 @SETTINGS
@@ -188,22 +202,23 @@ def test_a_conflict_names_two_sources_and_where_they_meet(spec):
 
 
 @SETTINGS
-@given(graph_specs())
+@given(TREES)
 def test_the_forest_shortcut_of_the_loop_check_agrees_with_the_full_search(spec):
     graph = spec.build()
     result = causality_or_none(graph)
     assume(result is not None)
-    with mock.patch.object(causality, "_junction_structure_is_forest", lambda g: False):
+    with mock.patch.object(causality, "junction_structure_is_forest", lambda g: False):
         assert find_causal_loops(graph, result.strokes) == []
 
 
 @settings(max_examples=60, deadline=None,
           suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
-@given(graph_specs(max_junctions=5, max_one_ports=2))
+@given(st.one_of(graph_specs(max_junctions=5, max_one_ports=2),
+                 graph_specs(max_junctions=4, max_one_ports=2, rings=1)))
 def test_linear_random_graphs_derive_with_energy_balance(spec):
     graph = spec.build()
     result = causality_or_none(graph)
-    assume(result is not None)
+    assume(result is not None and not result.causal_loops)
     try:
         eq = bgt.state_equations(graph, causality=result)
     except bgt.DerivationError as exc:
