@@ -162,11 +162,11 @@ ERRORS = [
      "element J9: a 0-junction has no bond"),
     # a param or state that is not a valid name or expression
     ("param", lambda d: element(d, "damper").update(param="b s"),
-     "element damper: parameter 'b s' is not a valid name or expression"),
+     "element damper, field param: 'b s' is not a valid name or expression: two terms"),
     ("param power", lambda d: element(d, "damper").update(param="b_s^2"),
-     r"element damper: parameter 'b_s\^2' is not a valid"),
+     r"element damper, field param: 'b_s\^2' is not a valid .* write \*\*"),
     ("param code", lambda d: element(d, "damper").update(param="__import__('os')"),
-     "element damper: parameter .* is not a valid"),
+     "element damper, field param: .* is not a valid .*__import__ is not a known function"),
     ("param not a string", lambda d: element(d, "damper").update(param=3),
      "element damper: param must be a string, not 3"),
     ("param missing", lambda d: element(d, "damper").pop("param"),
@@ -229,7 +229,7 @@ TWO_PORT_ERRORS = [
     ("one bond only", lambda d: (d["bonds"].pop(), d["elements"].pop()),
      "element arm: port2 'b2' is not one of its bonds"),
     ("modulus", lambda d: element(d, "arm").update(type="MTF", param="r*cos(theta"),
-     "element arm: parameter: 'r\\*cos\\(theta' is not a valid name or expression"),
+     "element arm, field param: 'r\\*cos\\(theta' is not a valid name or expression"),
 ]
 
 

@@ -20,14 +20,12 @@ a SymPy expression given with ``law=``:
 
 from __future__ import annotations
 
-import keyword
-import re
 from dataclasses import dataclass, field
 from typing import Any
 
 import sympy as sp
 
-from .errors import GraphError
+from .expressions import is_name, parse_expr, symbol
 
 SOURCES = ("Se", "Sf")
 STORAGE = ("I", "C")
@@ -35,19 +33,6 @@ ONE_PORTS = ("Se", "Sf", "I", "C", "R")
 TWO_PORTS = ("TF", "GY", "MTF", "MGY")
 JUNCTIONS = ("0", "1")
 ELEMENT_TYPES = ONE_PORTS + TWO_PORTS + JUNCTIONS
-
-NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-_SIMPLE = re.compile(r"^\s*(?P<inverse>1\s*/\s*)?(?P<name>[A-Za-z_][A-Za-z0-9_]*)\s*$")
-
-# Functions a law or a modulus may call. Every other name is a plain symbol, so that
-# ``E``, ``I``, ``S`` or ``N`` never take SymPy's built-in meanings.
-_FUNCTIONS = {
-    name: getattr(sp, name)
-    for name in (
-        "sin cos tan atan atan2 exp log sqrt Abs sign tanh sinh cosh asin acos Min Max".split()
-    )
-}
-_FUNCTIONS["abs"] = sp.Abs
 
 
 def article(type: str) -> str:
@@ -57,49 +42,6 @@ def article(type: str) -> str:
     ('an', 'an', 'an', 'a', 'a')
     """
     return "an" if str(type)[:1] in ("I", "R", "S", "M") else "a"
-
-
-def is_name(text: object) -> bool:
-    """True when ``text`` is an ASCII identifier that can name an element, bond or symbol."""
-    return isinstance(text, str) and bool(NAME.match(text)) and not keyword.iskeyword(text)
-
-
-def symbol(name: str) -> sp.Symbol:
-    """The SymPy symbol of a parameter, state or input name (real-valued)."""
-    return sp.Symbol(name, real=True)
-
-
-def parse_expr(text: str | sp.Expr | float | int, where: str = "expression") -> sp.Expr:
-    """Parse a parameter or law string with every name a plain real symbol.
-
-    >>> parse_expr("1/k_s")
-    1/k_s
-    >>> parse_expr("E*I")  # E and I are symbols here, not Euler's number and sqrt(-1)
-    E*I
-    """
-    if isinstance(text, sp.Basic):
-        return text
-    if isinstance(text, bool) or not isinstance(text, (str, int, float)):
-        raise GraphError(f"{where}: expected a name or an expression string, got {text!r}")
-    if isinstance(text, (int, float)):
-        return sp.nsimplify(text) if isinstance(text, int) else sp.Float(text)
-    simple = _SIMPLE.match(text)
-    if simple and is_name(simple["name"]) and "__" not in text and simple["name"] not in _FUNCTIONS:
-        # A name or 1/name, by far the most common parameters: no need for the parser.
-        name = symbol(simple["name"])
-        return 1 / name if simple["inverse"] else name
-    names = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text))
-    local = {n: symbol(n) for n in names if n not in _FUNCTIONS}
-    local.update({n: f for n, f in _FUNCTIONS.items() if n in names})
-    if not text.strip() or re.search(r"[^A-Za-z0-9_+\-*/()., ]", text) or "__" in text:
-        raise GraphError(f"{where}: {text!r} is not a valid name or expression")
-    try:
-        expr = sp.sympify(text, locals=local, rational=True)
-    except (sp.SympifyError, SyntaxError, TypeError, ValueError) as exc:
-        raise GraphError(f"{where}: {text!r} is not a valid name or expression") from exc
-    if not isinstance(expr, sp.Expr):
-        raise GraphError(f"{where}: {text!r} is not an algebraic expression")
-    return expr
 
 
 @dataclass
@@ -128,6 +70,8 @@ class Element:
         object.__setattr__(self, "_graph", graph)
 
     def __setattr__(self, name: str, value: Any) -> None:
+        if name == "param" and "param_text" in self.__dict__:
+            object.__setattr__(self, "param_text", None)  # the text no longer says the value
         object.__setattr__(self, name, value)
         graph = self.__dict__.get("_graph")
         if graph is not None:
@@ -197,3 +141,6 @@ class Element:
         if self.is_junction:
             return self.type
         return f"{self.type} : {sp.sstr(self.param)}"
+
+
+__all__ = ["ELEMENT_TYPES", "Element", "article", "is_name", "parse_expr", "symbol"]

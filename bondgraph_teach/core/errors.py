@@ -19,6 +19,10 @@ class FormatError(GraphError):
     """A ``bg-neutral-1`` document is malformed (unknown format, type, missing field...)."""
 
 
+class ExpressionError(GraphError):
+    """A parameter, law, output or answer string is not an expression the package reads."""
+
+
 class CausalityConflict(BondGraphError):
     """Two sources impose the same variable at one place; no causal assignment exists."""
 

@@ -20,9 +20,9 @@ Files in the ``bg-neutral-1`` format are read and written with :meth:`BondGraph.
 
 from __future__ import annotations
 
-import json
+import math
+import numbers
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import sympy as sp
@@ -30,17 +30,12 @@ import sympy as sp
 from .elements import (
     ELEMENT_TYPES,
     STORAGE,
-    TWO_PORTS,
     Element,
     article,
-    is_name,
-    parse_expr,
-    symbol,
 )
-from .errors import FormatError, GraphError
+from .errors import GraphError
+from .expressions import is_name, parse_expr, shown, symbol
 from .pipeline import stage
-
-FORMAT = "bg-neutral-1"
 
 
 @dataclass(frozen=True)
@@ -113,7 +108,7 @@ class BondGraph:
                  for s in e.param.free_symbols}
         for n in names:
             if n not in found:
-                raise GraphError(f"input {n!r} is not a symbol of any source's parameter")
+                raise GraphError(f"input {shown(n)} is not a symbol of any source's parameter")
         self.input_names = list(names)
         self.touch()
 
@@ -132,13 +127,13 @@ class BondGraph:
         """Add an element and return its id (generated from the type when not given)."""
         type = str(type)
         if type not in ELEMENT_TYPES:
-            raise GraphError(
-                f"element {id or '?'}: unknown type {type!r} (use one of {' '.join(ELEMENT_TYPES)})"
-            )
+            named = id if is_name(id) else shown(id) if id else "?"
+            raise GraphError(f"element {named}: unknown type {shown(type)} "
+                             f"(use one of {' '.join(ELEMENT_TYPES)})")
         if id is None:
             id = self._fresh_id(type)
         if not is_name(id):
-            raise GraphError(f"element {id!r}: an id must be a name like 'mass' or 'J1'")
+            raise GraphError(f"element {shown(id)}: an id must be a name like 'mass' or 'J1'")
         if id in self.elements:
             raise GraphError(f"element {id}: the id is used twice")
         where = f"element {id}"
@@ -152,13 +147,13 @@ class BondGraph:
             expr = _parameter(param, type, where)
         if state is not None and (type not in STORAGE or not is_name(state)):
             raise GraphError(
-                f"{where}: state {state!r} is not allowed"
+                f"{where}: state {shown(state)} is not allowed"
                 + (" (only I and C have a state)" if type not in STORAGE else " (not a name)")
             )
         if law is not None:
             if type not in ("I", "C", "R"):
                 raise GraphError(f"{where}: only I, C and R elements take a nonlinear law")
-            law = parse_expr(law, f"{where}: law")
+            law = parse_expr(law, f"{where}, field law")
         if pos is not None:
             pos = _position(pos, where)
         element = Element(
@@ -182,10 +177,10 @@ class BondGraph:
         while id in self.bonds:
             id = f"b{int(id[1:]) + 1}" if id[1:].isdigit() else id + "_"
         if not is_name(id):
-            raise GraphError(f"bond {id!r}: an id must be a name like 'b1'")
+            raise GraphError(f"bond {shown(id)}: an id must be a name like 'b1'")
         for end in (source, target):
             if end not in self.elements:
-                raise GraphError(f"bond {id}: element {end!r} does not exist")
+                raise GraphError(f"bond {id}: element {shown(end)} does not exist")
         if source == target:
             raise GraphError(f"bond {id}: joins element {source} to itself")
         for end in (source, target):
@@ -218,7 +213,7 @@ class BondGraph:
             if (port == 1 and el.port1) or (port == 2 and el.port2):
                 port = 3 - port
         if port not in (1, 2):
-            raise GraphError(f"bond {bond_id}: port must be 1 or 2, not {port!r}")
+            raise GraphError(f"bond {bond_id}: port must be 1 or 2, not {shown(port)}")
         if getattr(el, f"port{port}"):
             raise GraphError(f"bond {bond_id}: port {port} of {el.id} is bond "
                              f"{getattr(el, f'port{port}')} already")
@@ -237,7 +232,7 @@ class BondGraph:
         try:
             return self.elements[element_id]
         except KeyError:
-            raise GraphError(f"no element {element_id!r} in graph {self.id}") from None
+            raise GraphError(f"no element {shown(element_id)} in graph {self.id}") from None
 
     def __repr__(self) -> str:
         return f"BondGraph({self.title!r}: {len(self.elements)} elements, {len(self.bonds)} bonds)"
@@ -342,127 +337,26 @@ class BondGraph:
         """Draw the graph; see :func:`bondgraph_teach.views.draw.draw`."""
         return stage("draw")(self, *args, **kwargs)
 
-    # -- file format ------------------------------------------------------------------
+    # -- file format (see :mod:`.format`) ---------------------------------------------
     def to_dict(self) -> dict[str, Any]:
-        """The graph as a ``bg-neutral-1`` document (raises for nonlinear laws)."""
-        elements = []
-        for e in self.elements.values():
-            if e.law is not None:
-                raise FormatError(
-                    f"element {e.id}: has a nonlinear law, which bg-neutral-1 cannot store"
-                )
-            d: dict[str, Any] = {"id": e.id, "type": e.type}
-            if e.param is not None:
-                d["param"] = e.param_text or sp.sstr(e.param)
-            if e.type in STORAGE and (e.explicit_state or e.state != e.default_state):
-                d["state"] = e.state
-            if e.type in TWO_PORTS:
-                d["port1"], d["port2"] = e.port1, e.port2
-            if e.label is not None:
-                d["label"] = e.label
-            if e.pos is not None:
-                d["pos"] = list(e.pos)
-            elements.append(d)
-        bonds = [{"id": b.id, "from": b.source, "to": b.target} for b in self.bonds.values()]
-        doc: dict[str, Any] = {"format": FORMAT, "id": self.id}
-        if self.title:
-            doc["title"] = self.title
-        doc["elements"], doc["bonds"] = elements, bonds
-        return doc
+        """The graph as a ``bg-neutral-1`` document (raises for what the format cannot say)."""
+        from .format import document_of
+
+        return document_of(self)
 
     @classmethod
     def from_dict(cls, doc: dict[str, Any]) -> BondGraph:
         """Read a ``bg-neutral-1`` document, reporting the first problem found."""
-        if not isinstance(doc, dict):
-            raise FormatError("a bond-graph document must be a JSON object")
-        if doc.get("format") != FORMAT:
-            raise FormatError(f"unknown format {doc.get('format')!r} (expected {FORMAT!r})")
-        for key in ("elements", "bonds"):
-            if not isinstance(doc.get(key), list):
-                raise FormatError(f"the document needs a list {key!r}")
-        if "id" in doc and not is_name(doc["id"]):
-            raise FormatError(f"the document's id {doc['id']!r} is not a valid name")
-        if not isinstance(doc.get("title", ""), str):
-            raise FormatError(f"the document's title must be a string, not {doc['title']!r}")
-        g = cls(doc.get("title", ""), id=doc.get("id"))
-        ports: dict[str, tuple[Any, Any]] = {}
-        for i, e in enumerate(doc["elements"]):
-            if not isinstance(e, dict) or "id" not in e or "type" not in e:
-                raise FormatError(f"elements[{i}] needs an 'id' and a 'type'")
-            eid, etype = e["id"], e["type"]
-            if not is_name(eid):
-                raise FormatError(f"element {eid!r}: id is not a valid name")
-            if etype not in ELEMENT_TYPES:
-                raise FormatError(f"element {eid}: unknown type {etype!r}")
-            if eid in g.elements:
-                raise FormatError(f"element {eid}: duplicate id")
-            param = e.get("param")
-            if etype not in ("0", "1") and param is None:
-                raise FormatError(f"element {eid}: {article(etype)} {etype} needs a 'param'")
-            if "label" in e and not isinstance(e["label"], str):
-                raise FormatError(f"element {eid}: label must be a string, not {e['label']!r}")
-            if param is not None and not isinstance(param, str):
-                raise FormatError(f"element {eid}: param must be a string, not {param!r}")
-            if etype in TWO_PORTS:
-                if "port1" not in e or "port2" not in e:
-                    raise FormatError(f"element {eid}: {article(etype)} {etype} needs 'port1' "
-                                      "and 'port2'")
-                for name in ("port1", "port2"):
-                    if not is_name(e[name]):
-                        raise FormatError(f"element {eid}: {name} {e[name]!r} is not a bond id")
-                if e["port1"] == e["port2"]:
-                    raise FormatError(f"element {eid}: port1 and port2 are the same bond "
-                                      f"{e['port1']}; a two-port needs two different bonds")
-                ports[eid] = (e["port1"], e["port2"])
-            try:
-                g.add(etype, param, eid, state=e.get("state"), label=e.get("label"),
-                      pos=e.get("pos"))
-            except FormatError:
-                raise
-            except GraphError as exc:
-                raise FormatError(str(exc)) from None
-        seen: set[str] = set()
-        for i, b in enumerate(doc["bonds"]):
-            if not isinstance(b, dict) or not {"id", "from", "to"} <= set(b):
-                raise FormatError(f"bonds[{i}] needs 'id', 'from' and 'to'")
-            bid = b["id"]
-            if not is_name(bid):
-                raise FormatError(f"bond {bid!r}: id is not a valid name")
-            for key in ("from", "to"):
-                if not isinstance(b[key], str):
-                    raise FormatError(f"bond {bid}: '{key}' must be an element id, "
-                                      f"not {b[key]!r}")
-            if bid in seen:
-                raise FormatError(f"bond {bid}: duplicate id")
-            seen.add(bid)
-            for end in (b["from"], b["to"]):
-                if end in ports:
-                    p1, p2 = ports[end]
-                    if bid not in (p1, p2):
-                        raise FormatError(
-                            f"bond {bid}: joins two-port {end} but is neither its port1 "
-                            f"({p1}) nor its port2 ({p2})"
-                        )
-            try:
-                g._connect_ports(b["from"], b["to"], bid, ports)
-            except GraphError as exc:
-                raise FormatError(str(exc)) from None
-        for eid, (p1, p2) in ports.items():
-            for name, p in (("port1", p1), ("port2", p2)):
-                if p not in g.elements[eid].bonds:
-                    raise FormatError(f"element {eid}: {name} {p!r} is not one of its bonds")
-        try:
-            g.validate()
-        except GraphError as exc:
-            raise FormatError(str(exc)) from None
-        return g
+        from .format import graph_of
+
+        return graph_of(doc)
 
     def _connect_ports(self, source: str, target: str, bid: str, ports: dict) -> None:
         if not is_name(bid):
-            raise GraphError(f"bond {bid!r}: id is not a valid name")
+            raise GraphError(f"bond {shown(bid)}: id is not a valid name")
         for end in (source, target):
             if end not in self.elements:
-                raise GraphError(f"bond {bid}: element {end!r} does not exist")
+                raise GraphError(f"bond {bid}: element {shown(end)} does not exist")
         if source == target:
             raise GraphError(f"bond {bid}: joins element {source} to itself")
         for end in (source, target):
@@ -493,36 +387,25 @@ class BondGraph:
 
 
 def _position(pos: Any, where: str) -> tuple[float, float]:
-    try:
-        x, y = pos
-        return (float(x), float(y))
-    except (TypeError, ValueError):
-        raise GraphError(f"{where}: pos must be [x, y], not {pos!r}") from None
+    """``[x, y]`` as two finite floats (``bool`` and text refused)."""
+    if (isinstance(pos, (list, tuple)) and len(pos) == 2
+            and all(isinstance(v, numbers.Real) and not isinstance(v, bool) for v in pos)
+            and all(math.isfinite(v) for v in pos)):
+        return (float(pos[0]), float(pos[1]))
+    raise GraphError(f"{where}: pos must be [x, y] with two finite numbers, not {shown(pos)}")
 
 
 def _parameter(param: Any, type: str, where: str) -> sp.Expr:
-    """The parameter as an expression; the message names the element."""
-    if isinstance(param, str) and type not in ("MTF", "MGY"):
-        try:
-            return parse_expr(param)
-        except GraphError:
-            raise GraphError(f"{where}: parameter {param!r} is not a valid name or "
-                             "expression") from None
-    return parse_expr(param, f"{where}: parameter")
+    """The parameter as an expression of real symbols; refused where its law divides by 0."""
+    expr = parse_expr(param, f"{where}, field param")
+    if isinstance(param, sp.Basic):  # the file and the graph know real symbols only
+        expr = expr.xreplace({s: symbol(s.name) for s in expr.free_symbols
+                              if isinstance(s, sp.Symbol) and not s.is_real})
+    if type in STORAGE and expr.is_zero:
+        law = "e = q/param" if type == "C" else "f = p/param"
+        raise GraphError(f"{where}, field param: is zero, and the law of {article(type)} {type} "
+                         f"divides by it ({law}); give a nonzero value")
+    return expr
 
 
-def load(path: str | Path) -> BondGraph:
-    """Read a ``bg-neutral-1`` JSON file."""
-    try:
-        doc = json.loads(Path(path).read_text())
-    except json.JSONDecodeError as exc:
-        raise FormatError(f"{path}: not valid JSON ({exc.msg} at line {exc.lineno})") from None
-    return BondGraph.from_dict(doc)
-
-
-def save(graph: BondGraph, path: str | Path) -> None:
-    """Write a graph as a ``bg-neutral-1`` JSON file."""
-    Path(path).write_text(json.dumps(graph.to_dict(), indent=2) + "\n")
-
-
-__all__ = ["Bond", "BondGraph", "load", "save", "symbol"]
+__all__ = ["Bond", "BondGraph", "symbol"]
