@@ -74,7 +74,7 @@ def test_defaults_outputs_are_the_states_and_repr_names_them():
         ({"A": np.eye(2), "B": np.ones((2, 1)), "C": np.ones((1, 3))}, ["C", "1 x 2"]),
         ({"A": np.eye(2), "B": np.ones((2, 1)), "D": np.ones((2, 2))}, ["D", "2 x 1"]),
         ({"A": np.eye(2), "B": np.ones((2, 1)), "states": ["a"]}, ["state", "2"]),
-        ({"A": [["k", 0], [0, 1]], "B": [[1], [0]]}, ["A", "non-numeric"]),
+        ({"A": [["k", 0], [0, 1]], "B": [[1], [0]]}, ["A", "real numbers", "substitute"]),
     ],
 )
 def test_bad_shapes_and_names_raise_parameter_error_naming_the_matrix(kwargs, words):

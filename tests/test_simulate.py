@@ -15,9 +15,15 @@ import scipy.integrate as si
 import sympy as sp
 from scipy.special import gamma
 
+import bondgraph_teach.analysis
 from bondgraph_teach.analysis.linear import LinearModel
 from bondgraph_teach.analysis.simulation import SimulationError, compile_equations, simulate
-from bondgraph_teach.core.errors import BondGraphError, DerivationError, ParameterError
+from bondgraph_teach.core.errors import (
+    BondGraphError,
+    DerivationError,
+    ExpressionError,
+    ParameterError,
+)
 
 
 @dataclass
@@ -211,11 +217,11 @@ def test_compiled_equations_are_reused_and_use_the_jacobian():
 
 
 def test_missing_and_unknown_parameters_are_named():
-    with pytest.raises(ParameterError, match=r"missing values for parameter\(s\) k"):
+    with pytest.raises(ParameterError, match=r"missing value for parameter\(s\) k"):
         simulate(MSD, {"m": 1.0, "c": 1.0}, (0, 1), inputs={"F": 0.0})
     with pytest.raises(ParameterError, match="kk"):
         simulate(MSD, {**MSD_VALUES, "kk": 1.0}, (0, 1), inputs={"F": 0.0})
-    with pytest.raises(ParameterError, match="F: an input"):
+    with pytest.raises(ParameterError, match=r"F \(an input, give it in inputs=\)"):
         simulate(MSD, {**MSD_VALUES, "F": 1.0}, (0, 1))
     with pytest.raises(ParameterError, match="parameter m must be finite"):
         simulate(MSD, {**MSD_VALUES, "m": np.nan}, (0, 1), inputs={"F": 0.0})
@@ -257,4 +263,53 @@ def test_the_package_attribute_simulate_is_callable():
 
     res = bgt.simulate(MSD, MSD_VALUES, (0, 0.1), inputs={"F": 1.0}, t_eval=[0.1])
     assert res["q_spring"][0] > 0
-    assert bgt.analysis.SimulationResult is type(res)
+    assert bgt.analysis.TimeResponse is type(res)
+
+
+def test_simulation_and_linear_time_responses_are_one_class():
+    linear = LinearModel([[-1.0]], [[1.0]], states=["x"]).time_response([0.0, 1.0])
+    simulated = simulate(MSD, MSD_VALUES, (0, 0.1), inputs={"F": 1.0}, t_eval=[0.1])
+    assert type(linear) is type(simulated)
+    assert simulated.method == "LSODA" and simulated.nfev > 0 and linear.method == ""
+    assert "LSODA" in repr(simulated) and "LSODA" not in repr(linear)
+    assert not hasattr(bondgraph_teach.analysis, "SimulationResult")
+
+
+# ---- outputs given as text go through the package's one reader ---------------------------
+
+
+def test_string_outputs_are_read_with_the_equations_own_symbols():
+    eq = StandIn(MSD.states, MSD.inputs, MSD.parameters, MSD.rhs,
+                 outputs={"v": "p_mass/m", "twice": 2, "energy": p**2 / (2 * m)})
+    res = simulate(eq, MSD_VALUES, (0, 0.5), inputs={"F": 1.0}, t_eval=[0.5])
+    v = res["p_mass"][0] / MSD_VALUES["m"]
+    assert res["v"][0] == pytest.approx(v, rel=1e-12)
+    assert res["twice"][0] == 2.0
+    assert res["energy"][0] == pytest.approx(res["p_mass"][0] ** 2 / (2 * MSD_VALUES["m"]))
+
+
+@pytest.mark.parametrize("text", ["__import__('os').system('true')", "p_mass.subs(m, 1)",
+                                  "(lambda: 1)()", "10**10**8"])
+def test_hostile_output_strings_are_refused_naming_the_output(text, tmp_path):
+    eq = StandIn(MSD.states, MSD.inputs, MSD.parameters, MSD.rhs, outputs={"bad": text})
+    with pytest.raises(ExpressionError, match="output bad"):
+        compile_equations(eq)
+
+
+@pytest.mark.parametrize("value", [True, None, [1.0], float("nan")])
+def test_outputs_that_are_not_expressions_are_refused(value):
+    eq = StandIn(MSD.states, MSD.inputs, MSD.parameters, MSD.rhs, outputs={"odd": value})
+    with pytest.raises(ParameterError, match="output odd"):
+        compile_equations(eq)
+
+
+@pytest.mark.parametrize("bad", [True, "1.0", float("inf"), 1j])
+def test_parameters_inputs_and_spans_refuse_non_numbers(bad):
+    with pytest.raises(ParameterError, match="parameter m"):
+        simulate(MSD, {**MSD_VALUES, "m": bad}, (0, 1), inputs={"F": 0.0})
+    with pytest.raises(ParameterError, match="input F"):
+        simulate(MSD, MSD_VALUES, (0, 1), inputs={"F": bad})
+    with pytest.raises(ParameterError, match="t_span"):
+        simulate(MSD, MSD_VALUES, (0, bad), inputs={"F": 0.0})
+    with pytest.raises(ParameterError, match="x0"):
+        simulate(MSD, MSD_VALUES, (0, 1), inputs={"F": 0.0}, x0={"q_spring": bad})

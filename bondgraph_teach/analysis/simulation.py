@@ -21,18 +21,22 @@ itself, so a stiff tyre next to a soft suspension is no trouble.
 
 from __future__ import annotations
 
+import numbers
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
+from ..core import parse_expr
 from ..core.errors import DerivationError, ParameterError
+from ..core.values import as_finite_array, as_number, name_of, parameter_values
+from .arguments import initial_state
+from .response import TimeResponse
 
-__all__ = ["CompiledEquations", "SimulationError", "SimulationResult", "compile_equations",
-           "simulate"]
+__all__ = ["CompiledEquations", "SimulationError", "compile_equations", "simulate"]
 
 METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 IMPLICIT = ("Radau", "BDF", "LSODA")  # methods that use the Jacobian
@@ -47,46 +51,6 @@ class SimulationError(DerivationError):
     def __init__(self, message: str, t_reached: float | None = None):
         super().__init__(message)
         self.t_reached = t_reached
-
-
-@dataclass(repr=False)
-class SimulationResult:
-    """A simulated trajectory: ``t``, states ``x`` (len(t) x n), outputs ``y``, inputs ``u``.
-
-    ``result["name"]`` is the column of an output, state or input of that name.
-    """
-
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    u: np.ndarray
-    states: tuple[str, ...]
-    outputs: tuple[str, ...]
-    inputs: tuple[str, ...]
-    success: bool = True
-    message: str = ""
-    nfev: int = 0
-    njev: int = 0
-    method: str = ""
-    info: dict = field(default_factory=dict)
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        for names, values in ((self.outputs, self.y), (self.states, self.x),
-                              (self.inputs, self.u)):
-            if name in names:
-                return values[:, names.index(name)]
-        if name == "t":
-            return self.t
-        known = ", ".join((*self.outputs, *self.states, *self.inputs))
-        raise ParameterError(f"no output, state or input named {name!r}; known names: {known}")
-
-    def __repr__(self) -> str:
-        span = f"t = {self.t[0]:.4g}..{self.t[-1]:.4g} s" if self.t.size else "no samples"
-        return (
-            f"SimulationResult({self.method}, {self.t.size} samples, {span}, "
-            f"{self.nfev} rhs evaluations; states {list(self.states)}, "
-            f"outputs {list(self.outputs)})"
-        )
 
 
 # --------------------------------------------------------------------------------------------
@@ -137,11 +101,12 @@ def compile_equations(eq: Any) -> CompiledEquations:
             f"rhs must be a {len(states)} x 1 matrix (one rate per state), got {rhs.shape}"
         )
     outputs = dict(getattr(eq, "outputs", None) or {})
-    exprs = [*rhs, *(sp.sympify(e) for e in outputs.values())]
+    declared_rates = list(getattr(eq, "input_rates", None) or [])
+    known = {s.name: s for s in (*states, *inputs, *declared_rates, *eq.parameters)}
+    exprs = [*rhs, *(_output_expression(str(n), e, known) for n, e in outputs.items())]
     time, exprs = _unify_time(exprs, states, inputs, eq.parameters)
     rhs = sp.Matrix(exprs[: len(states)])
     free = set().union(*(e.free_symbols for e in exprs)) if exprs else set()
-    declared_rates = list(getattr(eq, "input_rates", None) or [])
     rates = [r for r in declared_rates if r in free]
     parameters = _parameter_symbols(eq.parameters, free, [*states, *inputs, *rates, time])
     args = (time, states, [*inputs, *rates], parameters)
@@ -157,6 +122,23 @@ def compile_equations(eq: Any) -> CompiledEquations:
         rhs=sp.lambdify(args, list(rhs), modules="numpy", cse=True),
         jacobian=sp.lambdify(args, rhs.jacobian(states).tolist(), modules="numpy", cse=True),
         outputs=out_fn,
+    )
+
+
+def _output_expression(name: str, value: Any, known: dict[str, sp.Symbol]) -> sp.Expr:
+    """An output as a SymPy expression: strings through the package's one reader, with
+    their names bound to the equations' own symbols; numbers as constants."""
+    if isinstance(value, str):
+        read = parse_expr(value, f"simulate: output {name}")
+        return read.xreplace({s: known[s.name] for s in read.free_symbols
+                              if s.name in known and s != known[s.name]})
+    if isinstance(value, sp.Expr):
+        return value
+    if isinstance(value, numbers.Real):
+        return sp.Float(as_number(value, name, label=f"output {name}", where="simulate"))
+    raise ParameterError(
+        f"simulate: output {name} must be a SymPy expression or an expression string, "
+        f"got {type(value).__name__}"
     )
 
 
@@ -183,49 +165,14 @@ def _parameter_symbols(declared: Sequence[sp.Symbol], free: set, known: list) ->
 
 
 def _parameter_values(model: CompiledEquations, params: dict | None) -> list[float]:
-    given = {_name(key): value for key, value in (params or {}).items()}
-    names = model.parameter_names
-    missing = [name for name in names if name not in given]
-    unknown = [name for name in given if name not in names]
-    if missing or unknown:
-        parts = []
-        if missing:
-            parts.append(f"missing values for parameter(s) {', '.join(missing)}")
-        if unknown:
-            hint = _misplaced_hint(model, unknown)
-            parts.append(f"unknown parameter(s) {', '.join(unknown)}{hint}")
-        raise ParameterError("; ".join(parts) + f" (parameters: {', '.join(names) or 'none'})")
-    return [_number(given[name], f"parameter {name}") for name in names]
-
-
-def _misplaced_hint(model: CompiledEquations, unknown: list[str]) -> str:
-    as_input = [n for n in unknown if n in model.inputs or n in model.input_rates]
-    as_state = [n for n in unknown if n in model.states]
-    hint = ""
-    if as_input:
-        hint += f" ({', '.join(as_input)}: an input, give it in inputs=)"
-    if as_state:
-        hint += f" ({', '.join(as_state)}: a state, give its initial value in x0=)"
-    return hint
-
-
-def _name(key: Any) -> str:
-    return key.name if isinstance(key, sp.Symbol) else str(key)
-
-
-def _number(value: Any, what: str) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{what} must be a number, got {value!r}") from None
-    if not np.isfinite(number):
-        raise ParameterError(f"{what} must be finite, got {number}")
-    return number
+    hints = {n: "an input, give it in inputs=" for n in (*model.inputs, *model.input_rates)}
+    hints.update({n: "a state, give its initial value in x0=" for n in model.states})
+    return parameter_values(model.parameter_names, params, "simulate", hints=hints)
 
 
 def _input_functions(model: CompiledEquations, inputs: dict | None) -> list[Callable]:
     """One scalar function of time per input, then one per input rate the equations use."""
-    given = {_name(key): value for key, value in (inputs or {}).items()}
+    given = {name_of(key): value for key, value in (inputs or {}).items()}
     known = (*model.inputs, *model.input_rates)
     unknown = [name for name in given if name not in known]
     missing = [name for name in model.inputs if name not in given]
@@ -247,7 +194,7 @@ def _input_functions(model: CompiledEquations, inputs: dict | None) -> list[Call
 def _as_function(value: Any, name: str) -> Callable[[float], float]:
     if callable(value):
         return value
-    constant = _number(value, f"input {name}")
+    constant = as_number(value, name, label=f"input {name}", where="simulate")
     return lambda t: constant
 
 
@@ -263,35 +210,17 @@ def _derivative_of(value: Any, name: str) -> Callable[[float], float]:
     return rate
 
 
-def _initial_state(model: CompiledEquations, x0: Any) -> np.ndarray:
-    n = len(model.states)
-    if x0 is None:
-        return np.zeros(n)
-    if isinstance(x0, dict):
-        given = {_name(key): value for key, value in x0.items()}
-        unknown = [name for name in given if name not in model.states]
-        if unknown:
-            raise ParameterError(
-                f"x0: unknown state(s) {', '.join(unknown)} (states: {', '.join(model.states)})"
-            )
-        return np.array([_number(given.get(s, 0.0), f"x0[{s}]") for s in model.states])
-    values = np.asarray(x0, dtype=float).ravel()
-    if values.size != n:
-        raise ParameterError(f"x0 must have {n} values (states {list(model.states)}), "
-                             f"got {values.size}")
-    return values
-
-
 def _check_span(t_span: Any, t_eval: Any) -> tuple[tuple[float, float], np.ndarray | None]:
     try:
-        t0, t1 = (float(v) for v in t_span)
+        start, stop = t_span
     except (TypeError, ValueError):
         raise ParameterError(f"t_span must be (t0, t1), got {t_span!r}") from None
-    if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
-        raise ParameterError(f"t_span must be finite with t1 > t0, got ({t0}, {t1})")
+    t0, t1 = (as_number(v, "t_span", where="simulate") for v in (start, stop))
+    if not t1 > t0:
+        raise ParameterError(f"t_span must have t1 > t0, got ({t0}, {t1})")
     if t_eval is None:
         return (t0, t1), None
-    grid = np.asarray(t_eval, dtype=float).ravel()
+    grid = as_finite_array(t_eval, "t_eval", where="simulate").ravel()
     if grid.size and (grid.min() < t0 or grid.max() > t1 or np.any(np.diff(grid) <= 0)):
         raise ParameterError(f"t_eval must be increasing and inside t_span ({t0}, {t1})")
     return (t0, t1), grid
@@ -313,7 +242,7 @@ def simulate(
     rtol: float = 1e-8,
     atol: float = 1e-10,
     max_step: float | None = None,
-) -> SimulationResult:
+) -> TimeResponse:
     """Integrate ``d(states)/dt = eq.rhs`` from ``t_span[0]`` to ``t_span[1]``.
 
     * ``params``: a number for every parameter (names or symbols);
@@ -343,7 +272,7 @@ def simulate(
         raise ParameterError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     p = _parameter_values(model, params)
     functions = _input_functions(model, inputs)
-    x_start = _initial_state(model, x0)
+    x_start = initial_state(model.states, x0)
     (t0, t1), grid = _check_span(t_span, t_eval)
     reached = [t0]
 
@@ -394,7 +323,7 @@ def simulate(
     _check_finite(model, sol.t, X)
     U = np.array([input_values(t) for t in sol.t]).reshape(sol.t.size, len(functions))
     Y = _outputs(model, sol.t, X, U, p)
-    return SimulationResult(
+    return TimeResponse(
         t=sol.t, x=X, y=Y, u=U[:, : len(model.inputs)],
         states=model.states, outputs=model.output_names, inputs=model.inputs,
         success=bool(sol.success), message=str(sol.message), nfev=int(sol.nfev),
