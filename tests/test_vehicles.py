@@ -342,3 +342,62 @@ def test_bad_parameters_name_the_parameter(models, bad, word):
 def test_bad_geometry_and_bars_are_refused(models, name, bad):
     with pytest.raises(ParameterError, match=next(iter(bad))):
         models[name].linear(**bad)
+
+
+# ------------------------------------------------------------ caches invalidated by edits
+
+
+def quarter1_rates(p, c_total):
+    """Hand derivation of the 1-DOF quarter car with dampers ``c_total`` in parallel:
+    q_s' = v_r - p_z/m, p_z' = k q_s - c_total (p_z/m - v_r)."""
+    A = np.array([[0.0, -1.0 / p["m"]], [p["k"], -c_total / p["m"]]])
+    B = np.array([[1.0], [c_total]])
+    return A, B
+
+
+def test_editing_a_vehicle_models_graph_after_deriving_gives_new_equations():
+    model = quarter_car_1dof()
+    p = model.defaults
+    first, linear = model.equations(), model.linear()
+    A, B = quarter1_rates(p, p["c"])
+    assert np.allclose(linear.A, A, rtol=1e-12) and np.allclose(linear.B, B, rtol=1e-12)
+    assert model.equations() is first and model.linear() is linear  # cached while unedited
+    model.graph.add("R", "c2", id="damper2")
+    model.graph.connect("J1_susp", "damper2")
+    model.defaults["c2"] = 700.0
+    edited = model.equations()
+    assert edited is not first
+    c, c2, m = (next(s for s in edited.parameters if s.name == n) for n in ("c", "c2", "m"))
+    assert sp.simplify(edited.A[1, 1] + (c + c2) / m) == 0
+    A, B = quarter1_rates(p, p["c"] + 700.0)
+    assert np.allclose(model.linear().A, A, rtol=1e-12)
+    assert np.allclose(model.linear().B, B, rtol=1e-12)
+
+
+def test_changing_an_element_parameter_after_deriving_gives_new_equations():
+    model = quarter_car_1dof()
+    assert str(model.equations().A[1, 0]) == "k"
+    assert model.linear().A[1, 0] == pytest.approx(model.defaults["k"], rel=1e-12)
+    model.graph.elements["spring"].param = parse_expr("1/(2*k)")  # twice as stiff
+    assert str(model.equations().A[1, 0]) == "2*k"
+    assert model.linear().A[1, 0] == pytest.approx(2.0 * model.defaults["k"], rel=1e-12)
+
+
+def test_changing_the_outputs_gives_new_equations():
+    model = quarter_car_1dof()
+    before = model.equations()
+    model.outputs = {**model.outputs, "spring_force": ("effort", "spring")}
+    after = model.equations()
+    assert "spring_force" in after.outputs and "spring_force" not in before.outputs
+
+
+def test_a_copy_shares_derivations_until_its_graph_is_edited():
+    model = quarter_car_2dof()
+    twin = model.copy()
+    assert twin.equations() is model.equations()
+    assert twin.graph is not model.graph and twin.defaults is not model.defaults
+    twin.graph.add("R", "c2", id="damper2")
+    twin.graph.connect("J1_susp", "damper2")
+    assert twin.equations() is not model.equations()
+    assert "damper2" not in model.graph.elements
+    assert "c2" not in {s.name for s in model.equations().parameters}

@@ -47,6 +47,7 @@ from .ride_random import (
     ComparisonTable,
     compare_sprung_unsprung,
     random_road_model,
+    ride_model,
     ride_models,
     ride_rms,
 )
@@ -59,6 +60,7 @@ __all__ = [
     "labelled_modes",
     "mode_table",
     "random_road_model",
+    "ride_model",
     "ride_models",
     "ride_rms",
     "road_frequency_response",

@@ -18,8 +18,8 @@ Re-exported by :mod:`.analysis`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from dataclasses import dataclass, field
+from functools import cache, lru_cache
 from typing import Any
 
 import numpy as np
@@ -211,29 +211,49 @@ def ride_rms(model: VehicleModel, road_class: str | float = "C", speed: float = 
 # ------------------------------------------------------------------- sprung against unsprung
 
 
-_DERIVED: dict[str, VehicleModel] = {}
+RIDE_MODELS = ("quarter_car_1dof", "quarter_car_2dof", "pitch_plane_4dof",
+               "half_car_roll_4dof", "full_car_7dof")
+"""The names of the five ride models, smallest first."""
 
 
 def ride_models() -> dict[str, VehicleModel]:
     """The five ride models with their default parameters, by name.
 
     The derivations are done once per process; each call returns fresh models (their own
-    defaults) sharing the derived equations.
+    graphs and defaults, see :func:`ride_model`) sharing the derived equations.
 
     >>> list(ride_models())[:2]
     ['quarter_car_1dof', 'quarter_car_2dof']
     """
+    return {name: ride_model(name) for name in RIDE_MODELS}
+
+
+def ride_model(name: str) -> VehicleModel:
+    """A fresh copy of the ride model ``name`` (default parameters, equations derived):
+    changing its defaults or editing its graph leaves the next call's model unchanged.
+
+    >>> first = ride_model("quarter_car_1dof"); first.defaults["m"] = 1.0
+    >>> ride_model("quarter_car_1dof").defaults["m"]
+    300.0
+    """
+    if name not in RIDE_MODELS:
+        raise ParameterError(f"no ride model {name!r}; the ride models are "
+                             + ", ".join(RIDE_MODELS))
+    return _derived_ride_model(name).copy()
+
+
+@cache
+def _derived_ride_model(name: str) -> VehicleModel:
+    """The ride model ``name`` with its equations derived; never handed out, only copied."""
     from . import full_car_7dof, half_car_roll_4dof, pitch_plane_4dof
     from .quarter_car import quarter_car_1dof, quarter_car_2dof
 
-    if not _DERIVED:
-        for builder in (quarter_car_1dof, quarter_car_2dof, pitch_plane_4dof,
-                        half_car_roll_4dof, full_car_7dof):
-            model = builder()
-            model.equations()
-            _DERIVED[model.name] = model
-    return {name: replace(m, defaults=dict(m.defaults), info=dict(m.info), _linear_cache={})
-            for name, m in _DERIVED.items()}
+    builders = {"quarter_car_1dof": quarter_car_1dof, "quarter_car_2dof": quarter_car_2dof,
+                "pitch_plane_4dof": pitch_plane_4dof, "half_car_roll_4dof": half_car_roll_4dof,
+                "full_car_7dof": full_car_7dof}
+    model = builders[name]()
+    model.equations()
+    return model
 
 
 @dataclass

@@ -57,7 +57,9 @@ teaching tyre (:data:`bondgraph_teach.inputs.tyres.TEACHING_LATERAL`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from functools import cache
 from typing import Any
 
 import numpy as np
@@ -106,10 +108,6 @@ DESCRIPTION = {
 CITATION = ("Rajamani, Vehicle Dynamics and Control, 2nd ed., Springer 2012, Ch. 3 "
             "(passenger sedan of the lateral-control examples)")
 
-# One graph per tyre model, shared (read-only) by every model built with single_track(), so
-# that the derivation and the linearisation are done once per session.
-_GRAPHS: dict[str, BondGraph] = {}
-_DERIVED: dict[int, dict[str, Any]] = {}
 
 #: Element ids of the graph, for drawing and for outputs.
 FRONT_TYRE, REAR_TYRE = "tyre_f", "tyre_r"
@@ -256,15 +254,11 @@ class SingleTrackModel(VehicleModel):
     """
 
     tyres: str = "linear"
-    _linearised: Any = field(default=None, repr=False)
 
-    def equations(self):
-        """The state equations, derived once per graph and shared by the models built on it."""
-        shared = _DERIVED.setdefault(id(self.graph), {})
-        if self._equations is None:
-            self._equations = shared.get("equations") or super().equations()
-            shared["equations"] = self._equations
-        return self._equations
+    def _shared_results(self) -> Iterator[tuple[Any, Callable[[], Any]]]:
+        yield from super()._shared_results()
+        yield self._linearised_key(), self._linearise
+        yield self._compiled_key(), self._compile
 
     # ---- parameters ---------------------------------------------------------------------
     def parameters(self, **overrides: float) -> dict[str, float]:
@@ -299,21 +293,22 @@ class SingleTrackModel(VehicleModel):
         return self._symbolic()[0]
 
     def _symbolic(self):
-        shared = _DERIVED.setdefault(id(self.graph), {})
-        if self._linearised is None and "linearised" in shared:
-            self._linearised = shared["linearised"]
-        if self._linearised is None:
-            eq = self.equations()
-            A, B = eq.linearize()
-            point = {s: 0 for s in [*eq.states, *eq.inputs]}
-            outs = sp.Matrix(list(eq.outputs.values()))
-            C = outs.jacobian(eq.states).xreplace(point)
-            D = outs.jacobian(eq.inputs).xreplace(point)
-            params = list(eq.parameters)
-            fn = sp.lambdify(params, [A, B, C, D], modules="numpy")
-            self._linearised = ((A, B, C, D), params, fn)
-            shared["linearised"] = self._linearised
-        return self._linearised
+        """``((A, B, C, D), parameters, numeric function)``, cached on the graph."""
+        return self.graph.derived(self._linearised_key(), self._linearise)
+
+    def _linearised_key(self) -> tuple:
+        return ("single-track linearisation", *self._equations_key())
+
+    def _linearise(self):
+        eq = self.equations()
+        A, B = eq.linearize()
+        point = {s: 0 for s in [*eq.states, *eq.inputs]}
+        outs = sp.Matrix(list(eq.outputs.values()))
+        C = outs.jacobian(eq.states).xreplace(point)
+        D = outs.jacobian(eq.inputs).xreplace(point)
+        params = list(eq.parameters)
+        fn = sp.lambdify(params, [A, B, C, D], modules="numpy")
+        return (A, B, C, D), params, fn
 
     def linear(self, **overrides: float):
         """The numeric :class:`~bondgraph_teach.analysis.linear.LinearModel` at speed ``u``.
@@ -395,13 +390,16 @@ class SingleTrackModel(VehicleModel):
     # ---- nonlinear simulation ------------------------------------------------------------
     def compiled(self):
         """The equations as NumPy functions (:func:`~bondgraph_teach.analysis.compile_equations`),
-        compiled once per graph."""
+        compiled once per graph (again after an edit)."""
+        return self.graph.derived(self._compiled_key(), self._compile)
+
+    def _compiled_key(self) -> tuple:
+        return ("compiled equations", *self._equations_key())
+
+    def _compile(self):
         from ..analysis.simulation import compile_equations
 
-        shared = _DERIVED.setdefault(id(self.graph), {})
-        if "compiled" not in shared:
-            shared["compiled"] = compile_equations(self.equations())
-        return shared["compiled"]
+        return compile_equations(self.equations())
 
     def simulate(self, t_span, delta, x0=None, t_eval=None, **options: Any):
         """Integrate the (nonlinear) state equations for a steering input ``delta(t)``
@@ -426,8 +424,8 @@ class SingleTrackModel(VehicleModel):
 def single_track(tyres: str = "linear", **params: float) -> SingleTrackModel:
     """The single-track handling model (see the module docstring).
 
-    Models share one graph per tyre model (treat ``model.graph`` as read-only; build a
-    fresh one with :func:`single_track_graph`), so the derivation is done once.
+    Each model has its own graph; the derivation, linearisation and compilation are done
+    once per tyre model and shared until a model's graph is edited.
 
     ``tyres="linear"``: axle forces ``Cf alpha_f``, ``Cr alpha_r``; ``tyres="magic"``:
     Magic Formula axles with the same cornering stiffness. ``params`` override the
@@ -436,9 +434,15 @@ def single_track(tyres: str = "linear", **params: float) -> SingleTrackModel:
     >>> single_track(a=1.3).defaults["a"]
     1.3
     """
-    if tyres not in _GRAPHS:
-        _GRAPHS[tyres] = single_track_graph(tyres)
-    graph = _GRAPHS[tyres]
+    model = _template(tyres).copy()
+    model.defaults = model.parameters(**params)
+    return model
+
+
+@cache
+def _template(tyres: str) -> SingleTrackModel:
+    """The model of ``tyres`` with default parameters; never handed out, only copied."""
+    graph = single_track_graph(tyres)
     defaults = dict(DEFAULTS)
     if tyres == "magic":
         defaults.update(MAGIC_DEFAULTS)
@@ -449,5 +453,5 @@ def single_track(tyres: str = "linear", **params: float) -> SingleTrackModel:
         citation=CITATION, inputs=("delta",), info={"states": "p_v = m v, p_r = Iz r"},
         tyres=tyres,
     )
-    model.defaults = model.parameters(**params)
+    model.defaults = model.parameters()
     return model
