@@ -8,10 +8,10 @@ limit (length, nesting, size of a constant power) is checked before any work is 
 1/k_s
 >>> parse_expr("E*I")  # E and I are plain symbols, not Euler's number and sqrt(-1)
 E*I
->>> parse_expr("c.subs(c, k)", "element spring: parameter")  # doctest: +ELLIPSIS
+>>> parse_expr("c.subs(c, k)", "element spring, field param")  # doctest: +ELLIPSIS
 Traceback (most recent call last):
 ...
-bondgraph_teach.core.errors.ExpressionError: element spring: parameter 'c.subs(c, k)' is not ...
+bondgraph_teach.core.errors.ExpressionError: element spring, field param: 'c.subs(c, k)' is not ...
 """
 
 from __future__ import annotations
@@ -136,7 +136,7 @@ def parse_expr(text: str | sp.Expr | float | int, where: str = "expression") -> 
     >>> parse_expr("10**10**8")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    bondgraph_teach.core.errors.ExpressionError: expression '10**10**8' is not ...
+    bondgraph_teach.core.errors.ExpressionError: expression: '10**10**8' is not ...
     """
     if isinstance(text, sp.Basic):
         return checked_expression(text, where)
