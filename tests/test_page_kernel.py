@@ -1,0 +1,148 @@
+"""The page-computed figures compute what the package computes.
+
+For every ride model and random parameter draws, the JavaScript generated from the derived
+state equations (``views/page_code.py``) and the browser kernel (``views/js/linear_kernel.js``)
+are run in Node; eigenvalues, frequency responses, time responses and mean squares must
+agree with :class:`~bondgraph_teach.analysis.LinearModel` to 1e-9 relative.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import bondgraph_teach as bgt
+from bondgraph_teach.core.errors import ParameterError
+from bondgraph_teach.views.page_code import model_javascript, model_spec
+
+RUNNER = Path(__file__).parent / "js" / "run_kernel.js"
+NODE = shutil.which("node")
+pytestmark = pytest.mark.skipif(NODE is None, reason="node is not installed")
+
+BUILDERS = {
+    "quarter car 1 DOF": bgt.vehicles.quarter_car_1dof,
+    "quarter car 2 DOF": bgt.vehicles.quarter_car_2dof,
+    "pitch plane": bgt.vehicles.pitch_plane_4dof,
+    "half car": bgt.vehicles.half_car_roll_4dof,
+    "full car": bgt.vehicles.full_car_7dof,
+}
+RTOL = 1e-9
+
+
+def _draws(model, count: int, rng: np.random.Generator) -> list[dict[str, float]]:
+    """The defaults, then parameters scaled by 0.5 to 2 (damping may become zero-free)."""
+    draws = [dict(model.defaults)]
+    for _ in range(count - 1):
+        values = {}
+        for name, value in model.defaults.items():
+            if value == 0.0 and name in model.nonnegative:
+                value = float(rng.uniform(0, 50.0))  # a little tyre damping or a soft bar
+            values[name] = value * float(np.exp(rng.uniform(np.log(0.5), np.log(2.0))))
+        draws.append(values)
+    return draws
+
+
+def _run_node(cases: list[dict]) -> list[dict]:
+    done = subprocess.run([NODE, str(RUNNER)], input=json.dumps(cases), capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
+def _relative(a: np.ndarray, b: np.ndarray) -> float:
+    scale = max(np.abs(b).max(), 1e-300)
+    return float(np.abs(a - b).max() / scale)
+
+
+@pytest.fixture(scope="module")
+def results():
+    rng = np.random.default_rng(20261216)
+    freqs = np.concatenate([[0.0], np.logspace(-1, np.log10(40.0), 60)])
+    t = np.linspace(0.0, 3.0, 301)
+    out = {}
+    for name, build in BUILDERS.items():
+        model = build()
+        eq = model.equations()
+        code = model_javascript(eq)
+        used = {p.name for p in eq.parameters}
+        cases, models = [], []
+        for draw in _draws(model, 4, rng):
+            params = {k: v for k, v in draw.items() if k in used}
+            lm = eq.linear(params)
+            U = np.column_stack([np.sin(2 * np.pi * (1 + j) * t) * (t < 1.0)
+                                 for j in range(lm.n_inputs)])
+            cases.append({"code": code, "params": params, "freqs": freqs.tolist(),
+                          "t": t.tolist(), "U": U.tolist(), "W": [1.0] * lm.n_inputs,
+                          "rows": list(range(lm.n_outputs)), "input": 0, "output": 0})
+            models.append((lm, U))
+        out[name] = (models, _run_node(cases), freqs, t)
+    return out
+
+
+@pytest.mark.parametrize("name", BUILDERS)
+def test_eigenvalues_agree(results, name):
+    models, answers, _, _ = results[name]
+    for (lm, _), got in zip(models, answers, strict=True):
+        expected = lm.eigenvalues()
+        js = np.array(got["eig_re"]) + 1j * np.array(got["eig_im"])
+        # match each package eigenvalue to the nearest page eigenvalue
+        error = max(np.abs(js - lam).min() / max(abs(lam), 1.0) for lam in expected)
+        assert len(js) == len(expected) and error < RTOL, (name, error)
+
+
+@pytest.mark.parametrize("name", BUILDERS)
+def test_natural_frequencies_and_damping_agree(results, name):
+    models, answers, _, _ = results[name]
+    for (lm, _), got in zip(models, answers, strict=True):
+        page = sorted((m["frequencyHz"], m["dampingRatio"]) for m in got["modes"]
+                      if m["kind"] == "oscillatory")
+        assert len(page) == len(lm.natural_frequencies()), name
+        np.testing.assert_allclose([f for f, _ in page], lm.natural_frequencies(), rtol=RTOL)
+        np.testing.assert_allclose([z for _, z in page], lm.damping_ratios(), rtol=1e-8)
+
+
+@pytest.mark.parametrize("name", BUILDERS)
+def test_frequency_responses_agree(results, name):
+    models, answers, freqs, _ = results[name]
+    for (lm, _), got in zip(models, answers, strict=True):
+        H = lm.frequency_response(freqs, 0, 0)
+        js = np.array(got["H_re"], float) + 1j * np.array(got["H_im"], float)
+        assert _relative(js, H) < RTOL, name
+
+
+@pytest.mark.parametrize("name", BUILDERS)
+def test_time_responses_agree(results, name):
+    models, answers, _, t = results[name]
+    for (lm, U), got in zip(models, answers, strict=True):
+        expected = lm.time_response(t, U).y
+        js = np.array(got["Y"])
+        for k in range(expected.shape[1]):  # each output relative to its own size
+            assert _relative(js[:, k], expected[:, k]) < RTOL, (name, lm.outputs[k])
+
+
+@pytest.mark.parametrize("name", BUILDERS)
+def test_mean_squares_under_white_noise_agree(results, name):
+    models, answers, _, _ = results[name]
+    for (lm, _), got in zip(models, answers, strict=True):
+        expected = lm.mean_square_response(1.0)
+        for k, output in enumerate(lm.outputs):
+            value, js = expected[output], got["ms"][k]
+            if np.isinf(value):
+                assert js == "Infinity", (name, output)
+            else:
+                assert not isinstance(js, str) and abs(js - value) <= RTOL * max(value, 1e-300) + 1e-300, \
+                    (name, output, js, value)
+
+
+def test_the_generated_code_reads_parameters_by_name_and_names_bad_outputs():
+    eq = bgt.vehicles.quarter_car_1dof().equations()
+    code = model_javascript(eq, outputs=["a_body"])
+    assert 'p["m"]' in code and "q: 1" in code
+    assert model_spec(eq, outputs=["a_body"])["outputs"] == ["a_body"]
+    with pytest.raises(ParameterError, match="unknown output 'a_wheel'"):
+        model_javascript(eq, outputs=["a_wheel"])
