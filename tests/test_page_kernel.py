@@ -135,8 +135,8 @@ def test_mean_squares_under_white_noise_agree(results, name):
             if np.isinf(value):
                 assert js == "Infinity", (name, output)
             else:
-                assert not isinstance(js, str) and abs(js - value) <= RTOL * max(value, 1e-300) + 1e-300, \
-                    (name, output, js, value)
+                assert not isinstance(js, str), (name, output, js)
+                assert abs(js - value) <= RTOL * value + 1e-300, (name, output, js, value)
 
 
 def test_the_generated_code_reads_parameters_by_name_and_names_bad_outputs():
