@@ -30,6 +30,7 @@ import sympy as sp
 from scipy import optimize
 
 from ..core.errors import ParameterError
+from ..core.values import as_number
 
 __all__ = [
     "BAKKER_1987_LATERAL",
@@ -42,22 +43,6 @@ __all__ = [
     "magic_formula_law",
     "teaching_tyre",
 ]
-
-
-def _number(name: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ParameterError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ParameterError(f"{name} must be finite, got {value!r}")
-    return value
-
-
-def _positive(name: str, value: object, unit: str = "") -> float:
-    value = _number(name, value)
-    if value <= 0.0:
-        raise ParameterError(f"{name} must be positive, got {value!r}{unit}")
-    return value
 
 
 def _result(values: np.ndarray) -> np.ndarray:
@@ -78,7 +63,7 @@ class LinearTyre:
     cornering_stiffness: float  # C_alpha, N/rad
 
     def __post_init__(self) -> None:
-        _positive("cornering_stiffness", self.cornering_stiffness, " N/rad")
+        as_number(self.cornering_stiffness, "cornering_stiffness", positive=True, unit=" N/rad")
 
     def force(self, alpha: float | np.ndarray) -> np.ndarray:
         """Lateral force in N for slip angle(s) ``alpha`` in rad."""
@@ -129,8 +114,8 @@ class MagicFormula:
 
     def __post_init__(self) -> None:
         for name in "BCD":
-            _positive(name, getattr(self, name))
-        if _number("E", self.E) > 1.0:
+            as_number(getattr(self, name), name, positive=True)
+        if as_number(self.E, "E") > 1.0:
             raise ParameterError(f"E must be <= 1, got {self.E!r}")
 
     def _argument(self, x: np.ndarray) -> np.ndarray:
@@ -213,7 +198,7 @@ class MagicFormula:
         >>> wet.D, wet.cornering_stiffness
         (2000.0, 52000.0)
         """
-        factor = _positive("friction_factor", friction_factor)
+        factor = as_number(friction_factor, "friction_factor", positive=True)
         b = self.B / factor if keep_cornering_stiffness else self.B
         return replace(self, B=b, D=self.D * factor)
 
@@ -282,7 +267,7 @@ def magic_formula_for_load(
     >>> round(mf.D, 1), round(mf.E, 3)
     (3690.4, -0.709)
     """
-    load = _positive("Fz", Fz, " N") / 1000.0
+    load = as_number(Fz, "Fz", positive=True, unit=" N") / 1000.0
     c = coefficients
     d = c.a1 * load**2 + c.a2 * load
     if d <= 0.0:
@@ -315,10 +300,10 @@ def teaching_tyre(
     >>> t.D, round(t.cornering_stiffness)
     (3600.0, 60000)
     """
-    load = _positive("Fz", Fz, " N")
-    mu = _positive("mu", mu)
-    k = _positive("cornering_coefficient", cornering_coefficient, " 1/rad")
-    C = _positive("C", C)
+    load = as_number(Fz, "Fz", positive=True, unit=" N")
+    mu = as_number(mu, "mu", positive=True)
+    k = as_number(cornering_coefficient, "cornering_coefficient", positive=True, unit=" 1/rad")
+    C = as_number(C, "C", positive=True)
     return MagicFormula(B=k / (C * mu), C=C, D=mu * load, E=E)
 
 
@@ -339,7 +324,7 @@ def axle_tyre(
     """
     if isinstance(tyres, bool) or not isinstance(tyres, (int, np.integer)) or tyres < 1:
         raise ParameterError(f"tyres must be a positive integer, got {tyres!r}")
-    per_tyre = _positive("axle_load", axle_load, " N") / tyres
+    per_tyre = as_number(axle_load, "axle_load", positive=True, unit=" N") / tyres
     if coefficients is None:
         single = teaching_tyre(per_tyre)
     else:
