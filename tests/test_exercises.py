@@ -15,7 +15,6 @@ import bondgraph_teach as bgt
 from bondgraph_teach.teaching.examples import mass_spring_damper, msd_chain, series_rlc
 from bondgraph_teach.teaching.exercises import (
     Feedback,
-    _solve_strokes,
     check_causality,
     check_expression,
     check_matrix,
@@ -175,10 +174,14 @@ def test_causality_accepts_the_other_rigid_mass():
 def test_causality_accepts_another_arbitrary_r():
     g = ladder()
     ref = g.assign_causality()
-    assert ref.arbitrary  # an algebraic loop: R choices are free
-    other = _solve_strokes(g, {"b2": "R1"})  # R1 conductive instead of resistive
-    assert other is not None and other != ref.strokes
-    assert_feedback(check_causality(g, other), True)
+    assert ref.arbitrary == ["R1"]  # an algebraic loop: R choices are free
+    # R1 conductive instead of resistive (by hand): s1 takes its flow from R1, so bond 3 is
+    # weak at s1; the capacitor sets n2's effort (stroke at n2), so bond 7 is weak at s2; s2
+    # takes its flow from bond 5, which sets n1's effort, and R2, R3 follow.
+    other = {"b1": "s1", "b2": "R1", "b3": "s1", "b4": "R2", "b5": "n1", "b6": "s2",
+             "b7": "s2", "b8": "n2"}
+    assert other != ref.strokes
+    assert_feedback(check_causality(g, other), True, "both are valid")
 
 
 def test_causality_source_rule():
@@ -248,11 +251,13 @@ def test_causality_bad_graph_argument():
     assert_feedback(check_causality("msd", MSD_STROKES), False, "bond graph")
 
 
-def test_solver_finds_or_refuses():
+def test_fixed_storage_causality_is_found_or_refused():
     g = rigid_masses()
     # both masses integral: impossible; m2 integral alone: possible
-    assert _solve_strokes(g, {"b2": "m1", "b3": "m2"}) is None
-    assert _solve_strokes(g, {"b3": "m2"}) == {"b1": "J", "b2": "J", "b3": "m2"}
+    with pytest.raises(bgt.CausalityConflict, match="m1 integral, m2 integral"):
+        bgt.assign_causality(g, storage={"m1": "integral", "m2": "integral"})
+    r = bgt.assign_causality(g, storage={"m2": "integral"})
+    assert r.strokes == {"b1": "J", "b2": "J", "b3": "m2"} and r.derivative == ["m1"]
 
 
 # -- check_states -----------------------------------------------------------------------------
