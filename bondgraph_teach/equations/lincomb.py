@@ -13,11 +13,14 @@ re-simplifying large SymPy expressions, so that a 400-state chain derives in sec
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import sympy as sp
+from sympy.polys.constructor import construct_domain
 
 
 class LinComb:
-    """``sum(coefficient * symbol)``; supports +, -, and scaling by a SymPy expression."""
+    """``sum(coefficient * symbol)``; supports ``+`` and scaling by a SymPy expression."""
 
     __slots__ = ("terms",)
 
@@ -26,13 +29,10 @@ class LinComb:
 
     @classmethod
     def of(cls, symbol: sp.Symbol) -> LinComb:
+        """The combination ``1 * symbol``."""
         return cls({symbol: sp.S.One})
 
-    def __add__(self, other: LinComb | int) -> LinComb:
-        if not isinstance(other, LinComb):
-            if other == 0:  # 0 or SymPy's zero: sum() starts with it
-                return self
-            return NotImplemented
+    def __add__(self, other: LinComb) -> LinComb:
         terms = dict(self.terms)
         for s, c in other.terms.items():
             new = terms.get(s, 0) + c
@@ -41,14 +41,6 @@ class LinComb:
             else:
                 terms[s] = new
         return LinComb(terms)
-
-    __radd__ = __add__
-
-    def __neg__(self) -> LinComb:
-        return LinComb({s: -c for s, c in self.terms.items()})
-
-    def __sub__(self, other: LinComb) -> LinComb:
-        return self + (-other)
 
     def __mul__(self, factor: sp.Expr) -> LinComb:
         if factor == 1:
@@ -59,9 +51,6 @@ class LinComb:
 
     __rmul__ = __mul__
 
-    def __truediv__(self, divisor: sp.Expr) -> LinComb:
-        return self * (1 / sp.sympify(divisor))
-
     def coefficient(self, symbol: sp.Symbol) -> sp.Expr:
         return self.terms.get(symbol, sp.S.Zero)
 
@@ -69,14 +58,19 @@ class LinComb:
         return set(self.terms)
 
     def substitute(self, values: dict[sp.Symbol, LinComb]) -> LinComb:
-        """Replace some symbols by linear combinations."""
+        """Replace some symbols by linear combinations.
+
+        >>> x, y, k = sp.symbols("x y k")
+        >>> LinComb({x: k, y: 1}).substitute({y: LinComb({x: 2})})
+        LinComb(x*(k + 2))
+        """
         out = LinComb({s: c for s, c in self.terms.items() if s not in values})
         for s, c in self.terms.items():
             if s in values:
                 out = out + values[s] * c
         return out
 
-    def map_coefficients(self, f) -> LinComb:
+    def map_coefficients(self, f: Callable[[sp.Expr], sp.Expr]) -> LinComb:
         terms = {s: f(c) for s, c in self.terms.items()}
         return LinComb({s: c for s, c in terms.items() if c != 0})
 
@@ -89,4 +83,22 @@ class LinComb:
 
 def as_expr(value: LinComb | sp.Expr) -> sp.Expr:
     """A SymPy expression from either representation."""
-    return value.as_expr() if isinstance(value, LinComb) else sp.sympify(value)
+    return value.as_expr() if isinstance(value, LinComb) else value
+
+
+def lowest_terms(exprs: list[sp.Expr]) -> list[sp.Expr]:
+    """Each expression as one fraction in lowest terms (like ``cancel``, but in one batch).
+
+    >>> k, m = sp.symbols("k m")
+    >>> lowest_terms([k / m + 1, (k**2 - m**2) / (k - m)])
+    [(k + m)/m, k + m]
+    """
+    if not exprs:
+        return []
+    try:
+        domain, elements = construct_domain(exprs, field=True)
+    except (sp.PolynomialError, sp.CoercionFailed, NotImplementedError):
+        return [sp.cancel(e) for e in exprs]
+    if domain.is_EX or domain.is_EXRAW:
+        return [sp.cancel(e) for e in exprs]
+    return [domain.to_sympy(x) for x in elements]
