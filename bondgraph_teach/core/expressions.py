@@ -149,7 +149,7 @@ def parse_expr(text: str | sp.Expr | float | int, where: str = "expression") -> 
         if not math.isfinite(text):
             raise ExpressionError(f"{where}: {text!r} is not a finite number")
         return sp.Float(text)
-    simple = _SIMPLE.match(text)
+    simple = _SIMPLE.match(text) if len(text) <= MAX_LENGTH else None
     if simple and is_name(simple["name"]) and simple["name"] not in FUNCTIONS:
         name = symbol(simple["name"])  # a name or 1/name, by far the most common case
         return 1 / name if simple["inverse"] else name
