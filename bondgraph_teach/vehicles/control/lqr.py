@@ -18,6 +18,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg as sla
 
 from ...analysis import LinearModel
 from ...core.errors import ParameterError
@@ -61,12 +62,32 @@ def lqr_problem(lm: LinearModel, weights: Mapping[str, float], force_weight: flo
                       + force_weight * np.eye(len(cols)), Cz.T @ W @ Dz)
 
 
+def conserved_directions(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """Orthonormal ``w`` with ``w' A = 0`` and ``w' B = 0``: combinations of states that no
+    input moves (an anti-roll bar's twist minus its suspensions' difference). They put an
+    uncontrollable eigenvalue 0 on the imaginary axis, where the Riccati equation has no
+    stabilising solution, so :func:`lqr_gain` designs on their complement.
+
+    >>> conserved_directions(np.zeros((2, 2)), np.array([[1.0], [0.0]])).ravel()
+    array([0., 1.])
+    """
+    return sla.null_space(np.hstack([A, B]).T, rcond=1e-10)
+
+
 def lqr_gain(problem: LQRProblem) -> np.ndarray:
-    """K of ``u = -K x`` from python-control's ``lqr``."""
+    """K of ``u = -K x`` from python-control's ``lqr``, designed on the states the inputs
+    can move (see :func:`conserved_directions`; K is 0 along the conserved ones)."""
     import control
 
-    K, _, _ = control.lqr(problem.A, problem.B, problem.Q, problem.R, problem.N)
-    return np.asarray(K)
+    A, B, Q, N = problem.A, problem.B, problem.Q, problem.N
+    W = conserved_directions(A, B)
+    V = sla.null_space(W.T, rcond=1e-10) if W.size else np.eye(A.shape[0])
+    Qr = V.T @ Q @ V
+    # method="scipy": slycot's solver (when installed) refuses the full car with body-only
+    # weights as "poorly scaled"; SciPy's solves it (closed-loop max Re(lambda) = -1.04)
+    K, _, _ = control.lqr(V.T @ A @ V, V.T @ B, 0.5 * (Qr + Qr.T), problem.R, V.T @ N,
+                          method="scipy")
+    return np.asarray(K) @ V.T
 
 
 def lqr(weights: Mapping[str, float], force_weight: float = 0.0) -> Law:
