@@ -110,6 +110,7 @@ def _check_document(doc: Any) -> None:
         raise FormatError(f"the document's id {shown(doc['id'])} is not a valid name")
     if not isinstance(doc.get("title", ""), str):
         raise FormatError(f"the document's title must be a string, not {shown(doc['title'])}")
+    _check_unicode(doc.get("title", ""), "the document's title")
 
 
 def _refuse_unknown_fields(d: dict, known: tuple[str, ...], where: str) -> None:
@@ -137,6 +138,7 @@ def _add_element(g: BondGraph, i: int, e: Any, ports: dict[str, tuple[str, str]]
         raise FormatError(f"element {eid}: {article(etype)} {etype} needs a 'param'")
     if "label" in e and not isinstance(e["label"], str):
         raise FormatError(f"element {eid}: label must be a string, not {shown(e['label'])}")
+    _check_unicode(e.get("label", ""), f"element {eid}: label")
     if param is not None and not isinstance(param, str):
         raise FormatError(f"element {eid}: param must be a string, not {shown(param)}")
     if "pos" in e and not isinstance(e["pos"], list):
@@ -149,6 +151,14 @@ def _add_element(g: BondGraph, i: int, e: Any, ports: dict[str, tuple[str, str]]
         raise
     except GraphError as exc:
         raise FormatError(str(exc)) from None
+
+
+def _check_unicode(text: str, where: str) -> None:
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as exc:
+        raise FormatError(f"{where}: is not valid Unicode text ({exc.reason} at position "
+                          f"{exc.start})") from None
 
 
 def _ports(eid: str, etype: str, e: dict) -> tuple[str, str]:
