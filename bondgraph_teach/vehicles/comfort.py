@@ -16,6 +16,8 @@ low frequency, 1 at high frequency).
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from scipy import signal
 
@@ -65,9 +67,11 @@ def weighting_response(name: str, freqs_hz) -> np.ndarray:
     return H
 
 
+@lru_cache(maxsize=8)
 def weighting_filter(name: str) -> LinearModel:
     """The weighting as a LinearModel (input ``a``, output ``a_w``): its sections in series,
-    each realised by ``scipy.signal.tf2ss``.
+    each realised by ``scipy.signal.tf2ss`` (built once per name: LinearModels are
+    read-only).
 
     >>> weighting_filter("Wk").n_states           # four second-order sections
     8

@@ -21,8 +21,10 @@ from .skyhook import (
     simulate_semi_active,
     skyhook,
 )
+from .tradeoff import SUMMARY, Carpet, carpet, ride_summary
 
-__all__ = ["ClosedLoopVehicle", "LQRProblem", "SemiActiveRide", "actuators", "close_loop",
+__all__ = ["SUMMARY", "Carpet", "carpet", "ride_summary"]
+__all__ += ["ClosedLoopVehicle", "LQRProblem", "SemiActiveRide", "actuators", "close_loop",
            "closed_loop", "groundhook", "hybrid", "lqr", "lqr_gain", "lqr_problem",
            "mean_actuator_power", "output_gain", "passive", "road_inputs",
            "semi_active_coefficient", "simulate_semi_active", "skyhook"]
