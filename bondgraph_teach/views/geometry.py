@@ -14,35 +14,35 @@ True
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 Point = tuple[float, float]
 
 
 @dataclass(frozen=True)
 class Box:
-    """An axis-aligned rectangle given by its centre ``(x, y)`` and its size ``w`` x ``h``."""
+    """An axis-aligned rectangle given by its centre ``(x, y)`` and its size ``w`` x ``h``;
+    ``left``, ``right``, ``bottom`` and ``top`` are its edges.
+
+    >>> Box(1.0, 0.0, 2.0, 4.0).left, Box(1.0, 0.0, 2.0, 4.0).top
+    (0.0, 2.0)
+    """
 
     x: float
     y: float
     w: float
     h: float
+    left: float = field(init=False, repr=False, compare=False)
+    right: float = field(init=False, repr=False, compare=False)
+    bottom: float = field(init=False, repr=False, compare=False)
+    top: float = field(init=False, repr=False, compare=False)
 
-    @property
-    def left(self) -> float:
-        return self.x - self.w / 2
-
-    @property
-    def right(self) -> float:
-        return self.x + self.w / 2
-
-    @property
-    def bottom(self) -> float:
-        return self.y - self.h / 2
-
-    @property
-    def top(self) -> float:
-        return self.y + self.h / 2
+    def __post_init__(self) -> None:
+        # stored once: the layout's collision loops read edges far more often than boxes are made
+        edges = {"left": self.x - self.w / 2, "right": self.x + self.w / 2,
+                 "bottom": self.y - self.h / 2, "top": self.y + self.h / 2}
+        for name, value in edges.items():
+            object.__setattr__(self, name, value)
 
     def padded(self, pad: float) -> Box:
         """The same box grown by ``pad`` on every side."""
