@@ -51,7 +51,10 @@ def _element_document(e: Any) -> dict[str, Any]:
         raise FormatError(f"element {e.id}: has a nonlinear law, which bg-neutral-1 cannot store")
     d: dict[str, Any] = {"id": e.id, "type": e.type}
     if e.param is not None:
-        d["param"] = e.param_text or expression_text(e.param, f"element {e.id}, field param")
+        try:
+            d["param"] = e.param_text or expression_text(e.param, f"element {e.id}, field param")
+        except GraphError as exc:
+            raise FormatError(str(exc)) from None
     if e.type in STORAGE and (e.explicit_state or e.state != e.default_state):
         d["state"] = e.state
     if e.type in TWO_PORTS:
