@@ -42,7 +42,7 @@ from .arguments import (
 )
 from .kernels import foh_matrices, minimal, schur_resolvent, triangular_recursion
 from .mean_square import MeanSquare, noise_factor, output_variances
-from .modes import Mode, classify_modes, eigen_tolerances
+from .modes import LARGEST_TOLERANCE, Mode, classify_modes, eigen_tolerances
 from .response import TimeResponse, magnitude, phase
 
 __all__ = ["LinearModel", "MeanSquare", "Mode", "TimeResponse", "magnitude", "phase"]
@@ -225,8 +225,7 @@ class LinearModel:
         H = np.full(s.shape, complex(d))
         if self.n_states == 0 or s.size == 0:
             return H
-        lam, _, tol = self._eig
-        at_pole = np.any(np.abs(s[:, None] - lam[None, :]) <= tol[None, :], axis=1)
+        at_pole = self._near_pole(s)
         regular = ~at_pole
         if regular.any():
             T, Z = self._schur
@@ -235,6 +234,26 @@ class LinearModel:
         if at_pole.any():
             H[at_pole] = self._transfer_at_poles(s[at_pole], c, b, d)
         return H
+
+    def _near_pole(self, s: np.ndarray) -> np.ndarray:
+        """Which s lie on a pole, within that pole's accuracy. Screened first with the
+        largest tolerance on the Schur diagonal: the left eigenvectors behind the precise
+        tolerances cost more than the whole response (1.8 ms against 0.7 ms fresh, 14
+        states and 400 frequencies, benchmarks/linear_speed.py) and are rarely needed."""
+        diagonal = np.diag(self._schur[0])
+        gap = np.abs(s[:, None] - diagonal[None, :]).min(axis=1)
+        near = gap <= LARGEST_TOLERANCE * self._scale
+        if near.any():
+            lam, _, tol = self._eig
+            near[near] = np.any(np.abs(s[near, None] - lam[None, :]) <= tol[None, :], axis=1)
+        return near
+
+    def _decaying(self) -> bool:
+        """Every pole decays (within its accuracy); screened like :meth:`_near_pole`."""
+        if np.all(np.diag(self._schur[0]).real < -LARGEST_TOLERANCE * self._scale):
+            return True
+        lam, _, tol = self._eig
+        return bool(np.all(lam.real < -tol))
 
     def _transfer_at_poles(self, s, c, b, d) -> np.ndarray:
         """H where s is (nearly) a pole of A: only the poles the output sees count."""
@@ -362,8 +381,7 @@ class LinearModel:
         rows = [self._output_row(key) for key in keys]
         Ab, scale = self._balanced
         G = (self.B @ L) / scale[:, None] if self.n_states else np.zeros((0, L.shape[1]))
-        lam, _, tol = self._eig
-        return output_variances(Ab, scale, G, rows, L, bool(np.all(lam.real < -tol)))
+        return output_variances(Ab, scale, G, rows, L, self._decaying())
 
     # ---- conversions --------------------------------------------------------------------
 

@@ -19,14 +19,15 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-__all__ = ["Mode", "classify_modes", "describe_pole", "eigen_tolerances"]
+__all__ = ["LARGEST_TOLERANCE", "Mode", "classify_modes", "describe_pole", "eigen_tolerances"]
 
 # A pole must clear this many times its first-order error bound to count as nonzero (or off
 # the imaginary axis): the bound is a first-order estimate, not a guarantee.
 _SAFETY = 1e3
 # The largest tolerance, relative to ||A||: the bound of a (nearly) defective eigenvalue is
-# huge or infinite, and its true error is of order sqrt(eps) ||A||.
-_CAP = 1e-7
+# huge or infinite, and its true error is of order sqrt(eps) ||A||. Callers screen with it
+# before paying for the left eigenvectors.
+LARGEST_TOLERANCE = 1e-7
 # |Im lambda| / |lambda| above this makes a complex pair, not two real poles.
 _OSCILLATORY = 1e-7
 
@@ -87,7 +88,7 @@ def eigen_tolerances(A: np.ndarray, size: float | None = None
     alignment = np.abs(np.sum(left.conj() * right, axis=0))  # |y^H x|, 0 when defective
     with np.errstate(divide="ignore"):
         bound = _SAFETY * np.finfo(float).eps * size / alignment
-    return lam, right, np.minimum(bound, _CAP * size)
+    return lam, right, np.minimum(bound, LARGEST_TOLERANCE * size)
 
 
 def classify_modes(lam: np.ndarray, vectors: np.ndarray, tol: np.ndarray,
