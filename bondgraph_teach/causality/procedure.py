@@ -99,9 +99,10 @@ class _Procedure(Propagation):
                 raise self.conflict(el.id, failure)
 
     def storage(self) -> None:
-        for el in self.g.elements.values():
-            if not el.is_storage:
-                continue
+        """Integral causality for each storage element in turn (the ones asked for first)."""
+        elements = [self.g.elements[e] for e in self.fixed_storage] + \
+            [el for el in self.g.elements.values() if el.is_storage]
+        for el in elements:
             bond, wanted = only_bond(self.g, el.id), self.fixed_storage.get(el.id)
             if bond in self.strokes:
                 if wanted and self.causality_of(el.id) != wanted:
@@ -174,7 +175,7 @@ class _Procedure(Propagation):
             self.rollback(mark)
             if taken:
                 continue
-            if self._option(items[position], 1, f"{failure}, later") is None:
+            if self._option(items[position], 1, str(failure), later=True) is None:
                 frames.append((position, mark, "second"))
                 return position
         return None
@@ -205,7 +206,9 @@ class _Procedure(Propagation):
         return Contradiction(self.loops[0][0], (), f"the junctions {ring} would set each "
                              "other's variables in a ring (a causal loop)")
 
-    def _option(self, item: str, which: int, failure: str) -> Contradiction | None:
+    def _option(self, item: str, which: int, failure: str,
+                later: bool = False) -> Contradiction | None:
+        when = " later" if later else ""
         if item in self.g.elements:  # an R element: resistive first, then conductive
             bond = only_bond(self.g, item)
             if which == 0:
@@ -213,7 +216,7 @@ class _Procedure(Propagation):
                        f"resistive (it is given the flow of bond {self.n(bond)} and gives the "
                        "effort)")
                 return self.attempt(item, bond, self.far_end(item), "R arbitrary", item, why)
-            why = (f"resistive causality of R {item} led to a contradiction ({failure}); "
+            why = (f"resistive causality of R {item} led to a contradiction{when} ({failure}); "
                    "reversed: conductive (given the effort, gives the flow)")
             return self.attempt(item, bond, item, "R reversal", item, why)
         b = self.g.bonds[item]
@@ -221,7 +224,8 @@ class _Procedure(Propagation):
             why = (f"only internal bonds are left: bond {self.n(item)} between {b.source} and "
                    f"{b.target} is given an arbitrary stroke at {b.target}")
             return self.attempt(item, item, b.target, "internal bond", b.target, why)
-        why = f"reversed ({failure}): the stroke of bond {self.n(item)} goes to {b.source}"
+        why = (f"reversed (the stroke at {b.target} led to a contradiction{when}: {failure}): "
+               f"the stroke of bond {self.n(item)} goes to {b.source}")
         return self.attempt(item, item, b.source, "internal bond", b.source, why)
 
     # -- step 5 and the result ---------------------------------------------------------------

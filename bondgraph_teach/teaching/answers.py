@@ -75,6 +75,17 @@ def names(syms: Iterable[sp.Symbol]) -> str:
     return ", ".join(listed) if listed else "(none: give a number)"
 
 
+def read_key(reader, value: Any, *args: Any):
+    """The exercise's own expected answer, read like an answer; a key that cannot be read is
+    the exercise's fault, and the message says so."""
+    try:
+        return reader(value, *args)
+    except Unreadable as problem:
+        raise Unreadable("The checker could not read the exercise's key (the expected answer): "
+                         f"{problem.message}", "tell your teacher; your answer is not the "
+                         "problem") from None
+
+
 # -- expressions ------------------------------------------------------------------------------
 def read_text(text: str, where: str, keep_pi: bool = False) -> sp.Expr:
     """A student's expression string: ``dp/dt = ...`` keeps the right-hand side, ``^`` is a

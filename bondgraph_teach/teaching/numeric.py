@@ -13,7 +13,15 @@ from typing import Any
 import sympy as sp
 
 from ..core import symbol
-from .answers import all_none, names, read_expression, read_matrix, read_number, unknown_symbols
+from .answers import (
+    all_none,
+    names,
+    read_expression,
+    read_key,
+    read_matrix,
+    read_number,
+    unknown_symbols,
+)
 from .feedback import NO_ANSWER, Feedback, Unreadable, never_raise, right, wrong
 from .symbolic import diagnose, is_zero
 
@@ -56,7 +64,7 @@ def check_number(answer: Any, expected: Any, tol: float = 0.01, *, abs_tol: floa
     True
     """
     x = read_number(answer)
-    ref = read_number(expected)
+    ref = read_key(read_number, expected)
     u = f" {unit}" if unit else ""
     shown = f"{x:.4g}{u}"
     if ref == 0:
@@ -101,8 +109,8 @@ def check_matrix(answer: Any, expected: Any, tol: float = 1e-6, *, name: str = "
     >>> bool(check_matrix([[1.5, 1e9]], [[1.0, 1e9]]))  # 50 % off next to 1e9: wrong
     False
     """
-    ref = [[read_expression(v, "an expected entry") for v in r]
-           for r in read_matrix(expected, "the expected matrix")]
+    ref = [[read_key(read_expression, v, "an expected entry") for v in r]
+           for r in read_key(read_matrix, expected, "the expected matrix")]
     shape = (len(ref), len(ref[0]) if ref else 0)
     row_names = list(rows) if rows is not None else None
     col_names = list(cols) if cols is not None else None

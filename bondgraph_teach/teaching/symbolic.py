@@ -16,7 +16,14 @@ from typing import Any
 import sympy as sp
 
 from ..core import symbol
-from .answers import equations_of, names, read_expression, read_rates, unknown_symbols
+from .answers import (
+    equations_of,
+    names,
+    read_expression,
+    read_key,
+    read_rates,
+    unknown_symbols,
+)
 from .feedback import NO_ANSWER, Feedback, Unreadable, never_raise, right, wrong
 
 __all__ = ["check_expression", "check_state_equations", "diagnose", "is_zero"]
@@ -117,7 +124,7 @@ def check_expression(answer: Any, expected: Any, *, symbols: Iterable[Any] | Non
     >>> fb.message, fb.hint
     ('Your expression is not right.', 'its sign is reversed: every term has the opposite sign')
     """
-    ref = read_expression(expected, "the expected expression")
+    ref = read_key(read_expression, expected, "the expected expression")
     known = set(ref.free_symbols)
     if symbols is not None:
         known |= {symbol(str(s)) for s in symbols}
