@@ -29,7 +29,7 @@ import numpy as np  # noqa: E402
 import scipy.linalg as sla  # noqa: E402
 import scipy.signal as ssig  # noqa: E402
 
-from bondgraph_teach.analysis.linear import LinearModel  # noqa: E402
+from bondgraph_teach.analysis import LinearModel  # noqa: E402
 
 # freqresp's polynomial route warns about its own numerator conditioning
 warnings.filterwarnings("ignore", category=ssig.BadCoefficients)

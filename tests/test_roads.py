@@ -346,6 +346,19 @@ def test_estimate_psd_of_a_sine_integrates_to_its_mean_square():
         (lambda: R.pade_delay(0.1, 2.5), "order"),
         (lambda: R.sine(0.1, 1.0).delayed(-1.0), "tau"),
         (lambda: R.estimate_psd(np.r_[0.0, np.cumsum(np.ones(99))] ** 2, np.ones(100)), "x_or_t"),
+        # numbers are finite reals: no text, booleans, NaN or infinities (core.values)
+        (lambda: R.bump("0.1", 1.0, 5.0), "height"),
+        (lambda: R.bump(0.1, True, 5.0), "length"),
+        (lambda: R.sine(0.1, np.inf), "frequency_hz"),
+        (lambda: R.step(np.nan), "height"),
+        (lambda: R.iso8608_psd(["0.1"], "C"), "n"),
+        (lambda: R.iso8608_psd(np.inf, "C"), "n"),
+        (lambda: R.iso8608_road("C", "20", 10.0), "speed"),
+        (lambda: R.two_track_profiles("C", 100.0, 0.1, correlation=True), "correlation"),
+        (lambda: R.pade_delay(1e-320, 2), "tau"),
+        (lambda: R.pade_delay(2.3e-308, 3), "too small"),
+        (lambda: R.estimate_psd(np.arange(100.0), np.r_[np.ones(99), np.nan]), "z"),
+        (lambda: R.white_velocity_intensity(True, 3.0), "road_class"),
     ],
 )
 def test_bad_parameters_raise_parameter_error_naming_them(call, name):

@@ -73,7 +73,8 @@ def pade_delay(tau: float, order: int) -> StateSpace:
     if tau == 0.0:
         return np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
     _, bessel_poles, _ = signal.bessel(int(order), 1.0, analog=True, norm="delay", output="zpk")
-    poles = 2.0 * bessel_poles / tau
+    with np.errstate(over="ignore"):
+        poles = 2.0 * bessel_poles / tau
     if not np.all(np.isfinite(poles)):
         raise ParameterError(f"tau = {tau!r} s is too small: the Pade poles 2 p_k / tau overflow")
     scale = np.max(np.abs(poles))

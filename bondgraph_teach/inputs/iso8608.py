@@ -17,7 +17,7 @@ import numpy as np
 from scipy import interpolate, signal
 
 from ..core.errors import ParameterError
-from ..core.values import as_number
+from ..core.values import as_finite_array, as_number
 from .deterministic import RoadInput
 
 __all__ = [
@@ -82,7 +82,7 @@ def iso8608_psd(n: float | np.ndarray, road_class: str | float) -> np.ndarray:
     >>> float(iso8608_psd(0.1, "C")), float(iso8608_psd(0.2, "C"))
     (0.000256, 6.4e-05)
     """
-    n = np.asarray(n, dtype=float)
+    n = as_finite_array(n, "n (spatial frequency)")
     if np.any(~(n > 0.0)):
         raise ParameterError("n (spatial frequency) must be positive, in cycles/m")
     return (_gd_n0(road_class) * (n / N0) ** -WAVINESS)[()]  # 0-d: a NumPy scalar
@@ -331,8 +331,8 @@ def estimate_psd(x_or_t: np.ndarray, z: np.ndarray, nperseg: int | None = None,
     >>> bool(0.5 < G[np.searchsorted(n, 0.1)] / 256e-6 < 2.0)
     True
     """
-    x_or_t = np.asarray(x_or_t, dtype=float)
-    z = np.asarray(z, dtype=float)
+    x_or_t = as_finite_array(x_or_t, "x_or_t", where="estimate_psd")
+    z = as_finite_array(z, "z", where="estimate_psd")
     if x_or_t.ndim != 1 or x_or_t.shape != z.shape or x_or_t.size < 16:
         raise ParameterError("x_or_t and z must be 1-D arrays of the same length (>= 16)")
     steps = np.diff(x_or_t)
