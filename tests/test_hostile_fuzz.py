@@ -16,6 +16,6 @@ LIMIT = 2.0  # seconds per case
           suppress_health_check=list(HealthCheck))
 @given(doc=mutated_documents())
 def test_mutated_documents_read_as_graphs_or_end_in_package_errors(doc, tmp_path_factory):
-    kind, seconds, why = outcome(doc, tmp_path_factory.mktemp("fuzz", numbered=True))
+    kind, seconds, cpu, why = outcome(doc, tmp_path_factory.mktemp("fuzz", numbered=True))
     assert kind in ("graph", "error"), why
-    assert seconds < LIMIT, f"{seconds:.1f} s"
+    assert cpu < LIMIT, f"{cpu:.1f} s of CPU time"  # the clock also counts other jobs' time

@@ -2,8 +2,9 @@
 
 Draws mutated example documents (``tests/hostile/mutations.py``), reads each as a Python
 object and as a file, saves and reloads every graph read, and counts the outcomes: a graph, a
-package error, a foreign exception, or a hang (more than ``--limit`` seconds). Exit status 1
-when there is any foreign exception or hang.
+package error, a foreign exception, or a hang (more than ``--limit`` seconds on the clock, which
+on a busy machine also counts other jobs' time). Exit status 1 when there is any foreign
+exception or hang.
 """
 
 from __future__ import annotations
@@ -31,11 +32,12 @@ def _alarm(signum, frame):
     raise _Stuck
 
 
-def run(n: int, limit: float, seed: int | None) -> tuple[Counter, list[str], float]:
-    """Run ``n`` cases; the counts, examples of failures and the slowest case in seconds."""
+def run(n: int, limit: float, seed: int | None) -> tuple[Counter, list[str], list[float]]:
+    """Run ``n`` cases; the counts, examples of failures and the slowest case in seconds (on
+    the clock and of CPU time)."""
     counts: Counter = Counter()
     failures: list[str] = []
-    slowest = [0.0]
+    slowest = [0.0, 0.0]  # on the clock, of CPU time
     folder = Path(tempfile.mkdtemp(prefix="fuzz-format-"))
     signal.signal(signal.SIGALRM, _alarm)
 
@@ -45,20 +47,20 @@ def run(n: int, limit: float, seed: int | None) -> tuple[Counter, list[str], flo
     def case(doc):
         signal.setitimer(signal.ITIMER_REAL, 10 * limit)
         try:
-            kind, seconds, why = outcome(doc, folder)
+            kind, seconds, cpu, why = outcome(doc, folder)
         except _Stuck:
-            kind, seconds, why = "hang", 10 * limit, "stopped by the watchdog"
+            kind, seconds, cpu, why = "hang", 10 * limit, 10 * limit, "stopped by the watchdog"
         finally:
             signal.setitimer(signal.ITIMER_REAL, 0)
         if kind != "hang" and seconds > limit:
             kind, why = "hang", f"{seconds:.1f} s"
         counts[kind] += 1
-        slowest[0] = max(slowest[0], seconds)
+        slowest[:] = max(slowest[0], seconds), max(slowest[1], cpu)
         if kind in ("foreign", "hang") and len(failures) < 20:
             failures.append(f"{kind}: {why}\n    {str(doc)[:300]}")
 
     case()
-    return counts, failures, slowest[0]
+    return counts, failures, slowest
 
 
 def main() -> int:
@@ -73,7 +75,7 @@ def main() -> int:
     print(f"{total} documents in {time.perf_counter() - start:.0f} s: "
           f"{counts['graph']} valid graphs, {counts['error']} package errors, "
           f"{counts['foreign']} foreign exceptions, {counts['hang']} hangs "
-          f"(slowest case {slowest:.2f} s)")
+          f"(slowest case {slowest[0]:.2f} s on the clock, {slowest[1]:.2f} s of CPU time)")
     for failure in failures:
         print(failure)
     return 1 if counts["foreign"] or counts["hang"] else 0

@@ -110,12 +110,13 @@ def mutated_documents(draw: Any) -> Any:
     return doc
 
 
-def outcome(doc: Any, folder: Path) -> tuple[str, float, str]:
-    """Read ``doc`` as a Python object and as a file: ``("graph" | "error" | "foreign", s, why)``.
+def outcome(doc: Any, folder: Path) -> tuple[str, float, float, str]:
+    """Read ``doc`` as a Python object and as a file: the kind of outcome (``graph``, ``error``
+    or ``foreign``), the seconds it took on the clock and of CPU time, and why if foreign.
 
     A graph read must also survive ``save`` and ``load`` unchanged.
     """
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     try:
         results = [_read_object(doc), _read_file(doc, folder)]
         for g in results:
@@ -126,7 +127,7 @@ def outcome(doc: Any, folder: Path) -> tuple[str, float, str]:
         kind, why = "foreign", f"round trip of a read graph failed: {exc}"
     except BaseException as exc:  # noqa: BLE001 - a foreign exception is what we count
         kind, why = "foreign", f"{type(exc).__name__}: {str(exc)[:200]}"
-    return kind, time.perf_counter() - start, why
+    return kind, time.perf_counter() - start, time.process_time() - cpu, why
 
 
 def _read_object(doc: Any) -> bgt.BondGraph | None:
