@@ -188,6 +188,13 @@ def test_friction_scaling():
         (lambda: T.axle_tyre(8000.0, tyres=0), "tyres"),
         (lambda: T.axle_tyre(-8000.0), "axle_load"),
         (lambda: T.MagicFormula(10.0, 1.3, 4000.0).scaled(0.0), "friction_factor"),
+        # numbers are finite reals: no text, booleans or infinities (core.values)
+        (lambda: T.LinearTyre("80000"), "cornering_stiffness"),
+        (lambda: T.MagicFormula(10.0, True, 4000.0, 0.5), "C"),
+        (lambda: T.MagicFormula(10.0, 1.3, float("inf"), 0.5), "D"),
+        (lambda: T.magic_formula_for_load("4000"), "Fz"),
+        (lambda: T.teaching_tyre(4000.0, mu=1j), "mu"),
+        (lambda: T.axle_tyre(8000.0, tyres=True), "tyres"),
     ],
 )
 def test_nonsense_raises_parameter_error_naming_it(call, name):
