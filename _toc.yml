@@ -28,6 +28,7 @@ parts:
       - file: book/handling
   - caption: Appendix
     chapters:
+      - file: book/errata
       - file: book/how-sliders-work
       - file: book/glossary
       - file: book/references
