@@ -55,8 +55,7 @@ class Propagation:
     rescan of every bond of a junction (its open bonds, and which bring its variable in)."""
 
     def __init__(self, graph: BondGraph):
-        graph.validate()
-        self.g = graph
+        self.g = graph  # validated by the caller
         self.strokes: dict[str, str] = {}
         self.origin: dict[str, str] = {}  # bond -> the decision (element id) that caused it
         self.trace = Trace()
