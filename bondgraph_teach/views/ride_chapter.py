@@ -14,7 +14,6 @@ import numpy as np
 
 from ..vehicles import analysis
 from ..vehicles.model import VehicleModel
-from .explorer_spec import ride_model  # noqa: F401  (the doctest of equations_latex)
 
 _GREEK_SUB = {"theta": "\\theta", "phi": "\\varphi"}
 
@@ -46,7 +45,7 @@ def equations_latex(model: VehicleModel, rows: list[str] | None = None,
     order of the states and inputs). ``rows``: only these states; a row longer than
     ``terms_per_line`` terms continues on the next line.
 
-    >>> print(equations_latex(ride_model("quarter_car_1dof")))
+    >>> print(equations_latex(analysis.ride_model("quarter_car_1dof")))
     \\begin{aligned}
     \\dot{q}_{s} &= - \\frac{1}{m} p_{z} + v_{r} \\\\
     \\dot{p}_{z} &= k q_{s} - \\frac{c}{m} p_{z} + c v_{r}
