@@ -146,3 +146,32 @@ def test_the_generated_code_reads_parameters_by_name_and_names_bad_outputs():
     assert model_spec(eq, outputs=["a_body"])["outputs"] == ["a_body"]
     with pytest.raises(ParameterError, match="unknown output 'a_wheel'"):
         model_javascript(eq, outputs=["a_wheel"])
+
+
+def test_integrated_outputs_are_displacements_computed_exactly_in_the_page():
+    from scipy.integrate import cumulative_trapezoid
+
+    from bondgraph_teach.views.page_figure import _numeric_model
+
+    model = bgt.vehicles.quarter_car_2dof()
+    eq = model.equations()
+    integrals = {"z_body": "v_body", "z_road": "v_r"}
+    values = {p.name: model.defaults[p.name] for p in eq.parameters}
+    lm = _numeric_model(eq, integrals, values)
+    t = np.linspace(0.0, 2.0, 2001)
+    u = bgt.roads.bump(0.05, 2.0, 10.0, t0=0.1).velocity(t)
+    expected = lm.time_response(t, u)
+    # the integrals are the integrals: trapezoid of the velocities, to the grid's accuracy
+    for name, rate in integrals.items():
+        rate_samples = u if rate == "v_r" else expected[rate]
+        np.testing.assert_allclose(expected[name], cumulative_trapezoid(rate_samples, t,
+                                                                      initial=0.0),
+                                   atol=1e-4 * np.abs(expected[name]).max())
+    assert abs(expected["z_road"][-1] - 0.0) < 1e-9 and expected["z_road"].max() > 0.049
+    case = {"code": model_javascript(eq, integrals=integrals), "params": values,
+            "freqs": [1.0], "t": t[::10].tolist(), "U": [[x] for x in u[::10]],
+            "W": [1.0], "rows": [], "input": 0, "output": 0}
+    got = np.array(_run_node([case])[0]["Y"])
+    coarse = lm.time_response(t[::10], u[::10])
+    for k, name in enumerate(lm.outputs):
+        assert _relative(got[:, k], coarse[name]) < RTOL, name

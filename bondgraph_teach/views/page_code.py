@@ -42,14 +42,46 @@ def _matrices(eq: Any) -> dict[str, sp.Matrix]:
     return {"A": eq.A, "B": eq.B, "C": eq.C, "D": eq.D}
 
 
-def model_javascript(eq: Any, outputs: Sequence[str] | None = None) -> str:
+def _with_integrals(mats: dict[str, sp.Matrix], names: list[str], inputs: list[str],
+                    integrals: Mapping[str, str]) -> tuple[dict[str, sp.Matrix], list[str]]:
+    """Append one integrator state per entry ``new name -> output or input name``: the
+    integral is then an output like any other (a displacement from a velocity, exactly)."""
+    A, B, C, D = mats["A"], mats["B"], mats["C"], mats["D"]
+    n, k = A.rows, len(integrals)
+    rows_c, rows_d = [], []
+    for new, source in integrals.items():
+        if source in names:
+            i = names.index(source)
+            rows_c.append(C.row(i))
+            rows_d.append(D.row(i))
+        elif source in inputs:
+            rows_c.append(sp.zeros(1, n))
+            rows_d.append(sp.Matrix([[1 if u == source else 0 for u in inputs]]))
+        else:
+            raise ParameterError(f"model_javascript: cannot integrate {source!r} (for {new!r}): "
+                                 f"it is neither an output ({', '.join(names)}) nor an input")
+    A2 = sp.Matrix(sp.BlockMatrix([[A, sp.zeros(n, k)],
+                                   [sp.Matrix.vstack(*rows_c), sp.zeros(k, k)]]))
+    B2 = sp.Matrix.vstack(B, *rows_d)
+    C2 = sp.Matrix.vstack(C.row_join(sp.zeros(C.rows, k)),
+                          sp.zeros(k, n).row_join(sp.eye(k)))
+    D2 = sp.Matrix.vstack(D, sp.zeros(k, D.cols))
+    return {"A": A2, "B": B2, "C": C2, "D": D2}, names + list(integrals)
+
+
+def model_javascript(eq: Any, outputs: Sequence[str] | None = None,
+                     integrals: Mapping[str, str] | None = None) -> str:
     """A JavaScript function expression ``p -> {n, m, q, A, B, C, D}`` (row-major arrays).
 
     ``p`` maps every parameter name of ``eq`` to a number. Common subexpressions are computed
-    once (``sympy.cse``); ``outputs`` (names) selects rows of ``C`` and ``D`` (default all).
+    once (``sympy.cse``); ``integrals`` adds outputs that integrate an output or an input
+    (``{"z_body": "v_body", "z_road": "v_r"}``), as extra states after the model's own;
+    ``outputs`` (names) then selects rows of ``C`` and ``D`` (default all).
     """
     mats = _matrices(eq)
     names = list(eq.output_names) if hasattr(eq, "output_names") else list(eq.outputs)
+    if integrals:
+        mats, names = _with_integrals(mats, names, [u.name for u in eq.inputs], integrals)
     if outputs is not None:
         missing = [o for o in outputs if o not in names]
         if missing:

@@ -29,10 +29,11 @@ from typing import Any
 
 import numpy as np
 
+from ..analysis import LinearModel
 from ..core.errors import ParameterError
 from ..core.values import as_number
 from ..vehicles.model import VehicleModel
-from .page_code import model_javascript
+from .page_code import _matrices, _with_integrals, model_javascript
 
 __all__ = ["PageFigure", "Slider", "page_explorer"]
 
@@ -138,13 +139,17 @@ def page_explorer(
     time_label: str = "",
     freqs: Any = None,
     width: int = 960,
+    integrals: dict[str, str] | None = None,
 ) -> PageFigure:
     """An explorer of ``model`` with ``sliders``: the magnitude of the frequency responses
     from input ``input`` to ``frequency_outputs`` and the time responses of
     ``time_outputs`` to the inputs ``u`` (samples at the uniform times ``t``, one column per
-    input; scaled by ``time_scale`` for display, e.g. 1000 for mm)."""
+    input; scaled by ``time_scale`` for display, e.g. 1000 for mm). ``integrals`` adds
+    outputs that integrate an output or an input exactly (``{"z_body": "v_body"}``), for
+    displacements of models whose outputs are velocities."""
     eq = model.equations()
-    names = list(eq.outputs)
+    integrals = dict(integrals or {})
+    names = list(eq.outputs) + list(integrals)
     for name in (*frequency_outputs, *time_outputs):
         if name not in names:
             raise ParameterError(f"page_explorer: {model.name} has no output {name!r}; its "
@@ -159,6 +164,7 @@ def page_explorer(
     config: dict[str, Any] = {
         "defaults": defaults, "width": width,
         "alt": f"{model.name}: responses at the default parameters",
+        "title": model.name,
         "sliders": [{"name": s.name, "lo": s.lo, "hi": s.hi, "scale": s.scale,
                      "steps": s.steps, "unit": model.units.get(s.name, ""),
                      "label": s.label or _label(model, s.name)} for s in sliders],
@@ -177,15 +183,24 @@ def page_explorer(
                           "rows": [names.index(o) for o in time_outputs],
                           "labels": list(time_outputs), "ylabel": time_label,
                           "title": "time response"}
-    png = _fallback_png(model, defaults, config)
-    return PageFigure(config, model_javascript(eq), png)
+    png = _fallback_png(_numeric_model(eq, integrals, defaults), config)
+    return PageFigure(config, model_javascript(eq, integrals=integrals), png)
 
 
-def _fallback_png(model: VehicleModel, defaults: dict, config: dict) -> bytes:
+def _numeric_model(eq: Any, integrals: dict[str, str], values: dict[str, float]) -> LinearModel:
+    """The model the page computes, at ``values``: the derived one with its integrals."""
+    mats, names = _with_integrals(_matrices(eq), list(eq.outputs),
+                                  [u.name for u in eq.inputs], integrals) \
+        if integrals else (_matrices(eq), list(eq.outputs))
+    subs = {p: values[p.name] for p in eq.parameters}
+    A, B, C, D = (np.array(mats[k].subs(subs), dtype=float) for k in "ABCD")
+    return LinearModel(A, B, C, D, inputs=[u.name for u in eq.inputs], outputs=names)
+
+
+def _fallback_png(lm: LinearModel, config: dict) -> bytes:
     """The same panels at the default parameters, drawn by matplotlib."""
     from matplotlib.figure import Figure
 
-    lm = model.equations().linear(defaults)
     panels = [k for k in ("frequency", "time") if k in config]
     fig = Figure(figsize=(4.8 * max(len(panels), 1), 3.2), dpi=100, layout="constrained")
     for k, key in enumerate(panels):
