@@ -1,19 +1,21 @@
-"""Time of the state-equation derivation on chains of N mass-spring-damper cells.
+"""Time of the state-equation derivation on chains of N mass-spring-damper cells, against a peer.
 
 The chain (``bondgraph_teach.teaching.examples.msd_chain(N)``: 2N states, a base-velocity flow
-source) is derived for N = 7, 50 and 200:
+source) is derived for N = 7, 50 and 200, each size in fresh interpreters:
 
-* **cold**: the first ``state_equations(g)`` + ``A`` + ``B`` in a fresh interpreter, after
-  the imports (it includes SymPy's one-time lazy imports and empty caches);
-* **warm**: the best of three further derivations of freshly built graphs in that process.
+* **cold**: the first derivation in a fresh interpreter, after the imports (it includes
+  SymPy's one-time lazy imports and empty caches);
+* **warm**: the best of three further derivations of freshly built graphs in that process;
+* **cached**: ``state_equations(g)`` once more on the unchanged graph (the graph's cache).
 
-The peer is timed warm as well (after deriving a one-cell chain in its process).
-
-In the same run the PyPI package ``bondgraph`` 0.2.0 derives the same chain (its
-``BondGraph.get_state_equations()``, which returns the right-hand sides only). It is
-installed into ``benchmarks/.peer-venv`` on first use and run in a subprocess with a
-timeout; its right-hand sides are checked against ours at N = 7. N = 200 is skipped for the
-peer (it needs about a minute at N = 50 and grows much faster than quadratically).
+Ours is ``state_equations(g)`` + ``A`` + ``B``. In the same run the PyPI package ``bondgraph``
+0.2.0 derives the same chain (its ``BondGraph.get_state_equations()``, which returns the
+right-hand sides only), timed the same way: cold is its first derivation in a fresh
+interpreter, warm a further derivation of a freshly built chain (best of three at N = 7, one
+at N = 50, where it needs about a minute). Ratios compare cold with cold and warm with warm.
+The peer is installed into ``benchmarks/.peer-venv`` on first use and run in a subprocess
+with a timeout; its right-hand sides are checked against ours at N = 7. N = 200 is skipped
+for the peer (it grows much faster than quadratically).
 
 Run: ``.venv/bin/python benchmarks/derivation.py`` (``--no-peer`` to skip the peer).
 """
@@ -55,10 +57,14 @@ OURS = textwrap.dedent("""
     n = int(sys.argv[1])
     cold_wall, cold_cpu, eq = derive(n)
     warm = [derive(n)[:2] for _ in range(3)]
+    c0 = time.process_time()
+    again = state_equations(eq.graph)  # unchanged graph: the cached result
+    cached = time.process_time() - c0
+    assert again is eq
     rhs = {s.name: str(r) for s, r in zip(eq.states, eq.rhs)} if n <= 7 else {}
     print(json.dumps({"import": imported, "cold_wall": cold_wall, "cold_cpu": cold_cpu,
                       "warm_wall": min(w for w, _ in warm), "warm_cpu": min(c for _, c in warm),
-                      "rhs": rhs}))
+                      "cached_cpu": cached, "rhs": rhs}))
 """)
 
 # The same chain in bondgraph 0.2.0 (API read from its installed source: core.BondGraph,
@@ -87,14 +93,19 @@ PEER_SCRIPT = textwrap.dedent("""
             below = mass_j
         return g
 
+    def derive(n):
+        g = chain(n)
+        w0, c0 = time.perf_counter(), time.process_time()
+        rhs = g.get_state_equations()
+        return time.perf_counter() - w0, time.process_time() - c0, rhs
+
     n = int(sys.argv[1])
-    chain(1).get_state_equations()  # warm up: SymPy's lazy imports and caches
-    g = chain(n)
-    w0, c0 = time.perf_counter(), time.process_time()
-    rhs = g.get_state_equations()
-    wall, cpu = time.perf_counter() - w0, time.process_time() - c0
+    cold_wall, cold_cpu, rhs = derive(n)  # the first derivation in this interpreter
+    warm = [derive(n)[:2] for _ in range(3 if n <= 7 else 1)]
     out = {str(k): str(v) for k, v in rhs.items()} if n <= 7 else {}
-    print(json.dumps({"wall": wall, "cpu": cpu, "rhs": out}))
+    print(json.dumps({"cold_wall": cold_wall, "cold_cpu": cold_cpu,
+                      "warm_wall": min(w for w, _ in warm), "warm_cpu": min(c for _, c in warm),
+                      "rhs": out}))
 """)
 
 
@@ -147,14 +158,15 @@ def main() -> None:
     args = parser.parse_args()
     results = {}
     print(f"{'N':>4} {'states':>6} {'import s':>9} {'cold s':>8} {'cold* s':>8} {'warm s':>8} "
-          f"{'target':>7}")
+          f"{'cached s':>9} {'target':>7}")
     for n in SIZES:
         r = run_json([sys.executable, "-c", OURS, str(n)])
         preloaded = run_json([sys.executable, "-c", OURS, str(n), "preload"])
         results[n] = r
         ok = "ok" if r["warm_cpu"] < TARGETS[n] else "MISSED"
         print(f"{n:>4} {2 * n:>6} {r['import']:>9.2f} {r['cold_cpu']:>8.3f} "
-              f"{preloaded['cold_cpu']:>8.3f} {r['warm_cpu']:>8.3f} {TARGETS[n]:>6.2f} {ok}")
+              f"{preloaded['cold_cpu']:>8.3f} {r['warm_cpu']:>8.3f} {r['cached_cpu']:>9.6f} "
+              f"{TARGETS[n]:>6.2f} {ok}")
     print("cold*: cold, but with sympy.tensor imported beforehand (SymPy imports it lazily in "
           "the first Add, ~0.05 s once per process)")
     t50, t200 = results[50]["warm_cpu"], results[200]["warm_cpu"]
@@ -162,33 +174,33 @@ def main() -> None:
     print(f"growth from N = 50 to 200: time ~ N^{exponent:.2f} "
           f"({'no worse than quadratic' if exponent <= 2.05 else 'WORSE than quadratic'})")
     print("(CPU seconds of state_equations() + A + B; wall times differ on a loaded machine)")
-    if args.no_peer:
-        return
+    if not args.no_peer:
+        compare_with_peer(results, args.peer_timeout)
+
+
+def compare_with_peer(results: dict, timeout: float) -> None:
+    """The peer's cold and warm times at the peer's sizes, as ratios to ours."""
     python = ensure_peer()
     if python is None:
         return
-    print(f"\npeer: {PEER} (get_state_equations(), right-hand sides only)")
-    print(f"{'N':>4} {'peer s':>9} {'ours warm s':>11} {'ours cold s':>11} {'peer/ours':>10}")
-    peer_times = {}
+    print(f"\npeer: {PEER} (get_state_equations(), right-hand sides only); CPU seconds")
+    print(f"{'N':>4} {'peer cold':>10} {'ours cold':>10} {'cold ratio':>11} "
+          f"{'peer warm':>10} {'ours warm':>10} {'warm ratio':>11}")
     for n in SIZES:
         if n not in PEER_SIZES:
-            known = max(peer_times, default=None)
-            took = (f"{peer_times[known]:.0f} s at N = {known}" if known else "a minute at N = 50")
-            print(f"{n:>4}  skipped: the peer needed {took} and grows much faster than "
-                  "quadratically")
+            print(f"{n:>4}  skipped: the peer grows much faster than quadratically")
             continue
-        peer = run_json([str(python), "-c", PEER_SCRIPT, str(n)], timeout=args.peer_timeout)
+        peer = run_json([str(python), "-c", PEER_SCRIPT, str(n)], timeout=timeout)
         if peer is None:
-            print(f"{n:>4}  peer timed out after {args.peer_timeout:.0f} s")
+            print(f"{n:>4}  peer timed out after {timeout:.0f} s")
             continue
         ours = results[n]
-        peer_times[n] = peer["cpu"]
-        print(f"{n:>4} {peer['cpu']:>9.3f} {ours['warm_cpu']:>11.3f} {ours['cold_cpu']:>11.3f} "
-              f"{peer['cpu'] / ours['warm_cpu']:>9.1f}x")
+        print(f"{n:>4} {peer['cold_cpu']:>10.3f} {ours['cold_cpu']:>10.3f} "
+              f"{peer['cold_cpu'] / ours['cold_cpu']:>10.1f}x {peer['warm_cpu']:>10.3f} "
+              f"{ours['warm_cpu']:>10.3f} {peer['warm_cpu'] / ours['warm_cpu']:>10.1f}x")
         if peer["rhs"]:
             agree = same_equations(ours["rhs"], peer["rhs"])
             print(f"      same equations as ours at N = {n}: {agree}")
-
 
 if __name__ == "__main__":
     main()

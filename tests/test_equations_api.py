@@ -221,3 +221,86 @@ def test_lowest_terms_falls_back_to_cancel_outside_rational_functions():
     x = sp.Symbol("x")
     assert lowest_terms([]) == []
     assert lowest_terms([(sp.sin(x)**2 - 1) / (sp.sin(x) - 1)]) == [sp.sin(x) + 1]
+
+
+def test_a_nonlinear_law_in_derivative_causality_is_refused():
+    g = ex.rigid_masses()
+    g.elements["mass2"].law = parse_expr("p_mass2/m2 + p_mass2**3")
+    with pytest.raises(bgt.DerivationError, match="I mass2: a nonlinear law in derivative"):
+        state_equations(g)
+
+
+def test_a_conductive_law_with_several_inverses_is_refused():
+    g = bgt.BondGraph("quadratic conductance")
+    g.add("Se", "V", id="V")
+    g.add("R", "R1", id="R1", law="R1*f_R1**2")
+    g.connect("V", "R1")
+    with pytest.raises(bgt.DerivationError, match="R R1: its law .* cannot be inverted uniquely"):
+        state_equations(g)
+
+
+def test_derivative_causality_on_an_input_in_a_nonlinear_graph():
+    # The capacitor across V holds Cap V, so the source delivers Cap dV/dt, plus the current
+    # (V - b)/a of a resistor with law e = a f + b: no state at all.
+    V, dV, Cap, a, b = syms("V dV Cap a b")
+    g = ex.capacitor_on_source()
+    g.elements["resistor"].law = parse_expr("a*f_resistor + b")
+    eq = state_equations(g)
+    assert eq.states == [] and eq.input_rates == [dV] and not eq.is_linear
+    assert sp.simplify(eq.values[("f", "b1")] - (Cap * dV + (V - b) / a)) == 0
+
+
+def test_a_gyrator_gives_each_port_the_flow_from_the_other_effort():
+    # Se V -> GY r -> 0 -> C: e1 = r f2, so the capacitor charges at f2 = V/r.
+    V, r = syms("V r")
+    g = bgt.BondGraph("gyrator")
+    g.add("Se", "V", id="V")
+    g.add("GY", "r", id="gy")
+    g.add("0", id="n")
+    g.add("C", "Cap", id="cap")
+    g.chain("V", "gy", "n", "cap")
+    eq = state_equations(g)
+    assert eq.rhs == sp.Matrix([[V / r]])
+
+
+@pytest.mark.parametrize("param", ["u*delta", "sin(delta)"])
+def test_a_source_not_linear_in_its_inputs_makes_a_nonlinear_model(param):
+    g = bgt.BondGraph("steer")
+    g.add("Sf", param, id="steer")
+    g.add("0", id="J")
+    g.add("C", "c", id="cap")
+    g.chain("steer", "J", "cap")
+    g.declare_inputs(*sorted(s.name for s in parse_expr(param).free_symbols))
+    eq = state_equations(g)
+    assert not eq.is_linear and eq.rhs[0] == parse_expr(param)
+    assert [u.name for u in eq.inputs] == list(g.input_names)
+
+
+def test_declared_inputs_are_used_without_naming_them_again():
+    g = bgt.BondGraph("steer")
+    g.add("Sf", "u*delta", id="steer")
+    g.add("0", id="J")
+    g.add("C", "c", id="cap")
+    g.chain("steer", "J", "cap")
+    g.declare_inputs("delta")
+    eq = state_equations(g)
+    assert eq.inputs == [symbol("delta")] and eq.is_linear and eq.B == sp.Matrix([[symbol("u")]])
+
+
+def test_equations_show_as_latex_in_a_notebook():
+    latex = state_equations(ex.mass_spring_damper())._repr_latex_()
+    assert latex.startswith("$$\\begin{aligned}") and r"\dot{p}_{mass}" in latex
+
+
+def test_a_ring_of_junctions_is_refused_before_the_derivation():
+    # Junctions A, B, C joined in a ring (A-B-C and A-C): their variables determine each other.
+    g = bgt.BondGraph("ring")
+    g.add("Se", "F", id="F")
+    g.add("1", id="A")
+    g.add("0", id="B")
+    g.add("1", id="C")
+    g.add("I", "m", id="m")
+    g.chain("F", "A", "B", "C", "m")
+    g.connect("A", "C")
+    with pytest.raises(bgt.DerivationError, match="causal loop among junctions A -> C -> B"):
+        state_equations(g)

@@ -102,8 +102,7 @@ def _derive(graph: BondGraph, outputs: dict | None, c: CausalityResult,
     laws = ElementLaws(graph, c, leaf, nonlinear=not linear, inputs=input_syms)
     values: dict[Variable, Any] = {}
     for var in evaluation_order(graph, laws):
-        values[var] = leaf(laws.torn[var]) if var in laws.torn else \
-            laws.compute(var, values.__getitem__)
+        values[var] = laws.compute(var, values.__getitem__)
     rates = [_storage_rate(graph, values, eid) for eid in c.integral]
     rates, values, input_rates = solve_auxiliaries(graph, c, laws, values, rates, states,
                                                    input_syms, linear)

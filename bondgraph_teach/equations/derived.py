@@ -1,26 +1,35 @@
-"""What the readings, the outputs and the energy balance read of derived equations.
+"""The data of derived state equations, apart from what is computed from them.
 
-A :class:`typing.Protocol` that :class:`~bondgraph_teach.equations.result.StateEquations`
-satisfies, so that those modules need not import the class whose methods call them.
+:class:`~bondgraph_teach.equations.result.StateEquations` adds the matrices, the numbers and
+the readings; the readings, outputs and energy balance take this base class, so that they
+need not import the class whose methods call them.
 
 >>> from bondgraph_teach.teaching.examples import mass_spring_damper
->>> isinstance(mass_spring_damper().state_equations(), Derived)
-True
+>>> eq = mass_spring_damper().state_equations()
+>>> isinstance(eq, DerivedEquations), [s.name for s in eq.states]
+(True, ['p_mass', 'q_spring'])
 """
 
 from __future__ import annotations
 
-from typing import Protocol, runtime_checkable
+from dataclasses import dataclass, field
 
 import sympy as sp
 
 from ..causality import CausalityResult, Variable
 from ..core import BondGraph
+from .lincomb import LinComb
 
 
-@runtime_checkable
-class Derived(Protocol):
-    """The derived equations of one graph: states, inputs, rates and bond variables."""
+@dataclass
+class DerivedEquations:
+    """``d(states)/dt = rhs(states, inputs)`` with the bond variables' values.
+
+    ``values`` maps each bond variable ``(kind, bond)`` to its expression in the states and
+    inputs, in the order the causal graph computes them. ``input_rates`` are the symbols
+    ``du/dt`` of inputs whose rates storage elements in derivative causality need;
+    ``linear_rates`` the rates as linear combinations (linear graphs only).
+    """
 
     graph: BondGraph
     causality: CausalityResult
@@ -28,4 +37,8 @@ class Derived(Protocol):
     inputs: list[sp.Symbol]
     parameters: list[sp.Symbol]
     rhs: sp.Matrix
+    outputs: dict[str, sp.Expr]
     values: dict[Variable, sp.Expr]
+    is_linear: bool
+    input_rates: list[sp.Symbol] = field(default_factory=list)
+    linear_rates: list[LinComb] | None = field(default=None, repr=False)

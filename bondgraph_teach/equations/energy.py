@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..core import DerivationError, Element
-from .derived import Derived
+from ..core import Element
+from .derived import DerivedEquations
 from .lincomb import lowest_terms
 from .symbols import rate_symbol
 
@@ -37,7 +37,7 @@ class EnergyBalance:
                 f" dissipators={list(self.dissipated_power)})")
 
 
-def stored_energy(eq: Derived, el: Element) -> sp.Expr:
+def stored_energy(eq: DerivedEquations, el: Element) -> sp.Expr:
     """The energy in one storage element, in the states and inputs of ``eq``."""
     x = el.energy_symbol
     if x in eq.states:
@@ -45,16 +45,13 @@ def stored_energy(eq: Derived, el: Element) -> sp.Expr:
             return x**2 / (2 * el.param)
         s = sp.Dummy("s")
         return sp.integrate(el.law.xreplace({x: s}), (s, 0, x))
-    # derivative causality: the energy of the co-energy variable it is given
-    if el.law is not None:
-        raise DerivationError(f"{el.type} {el.id}: a nonlinear law in derivative "
-                              "causality is not supported")
+    # derivative causality (linear laws only, see loops): the co-energy variable it is given
     bond = el.bonds[0]
     given = eq.values[("f", bond)] if el.type == "I" else eq.values[("e", bond)]
     return el.param * given**2 / 2
 
 
-def energy_balance(eq: Derived) -> EnergyBalance:
+def energy_balance(eq: DerivedEquations) -> EnergyBalance:
     """dH/dt along the derived equations against the powers of sources and R elements."""
     g = eq.graph
     H = sum((stored_energy(eq, el) for el in g.elements.values() if el.is_storage), sp.S.Zero)

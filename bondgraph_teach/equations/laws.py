@@ -71,10 +71,10 @@ class ElementLaws:
             return self._junction(el, var, uses, get)
         if el.is_two_port:
             return self._two_port(el, var, get)
+        if var in self.torn:  # an unknown of a loop or of derivative causality
+            return self.leaf(self.torn[var])
         if el.type in ("Se", "Sf"):
             return self._source_value(el)
-        if var in self.torn:
-            return self.leaf(self.torn[var])
         rho = self.g.port_sign(eid, bond)
         if el.type == "I":  # integral: the flow from the momentum
             return self._law(el, self.leaf(el.energy_symbol), lambda x: x * (1 / el.param)) * rho
@@ -100,6 +100,8 @@ class ElementLaws:
             return self.leaf(p)
         out = self.zero
         for term in sp.Add.make_args(sp.expand(p)):
+            # One input per term: a graph whose sources are not linear in the inputs takes
+            # the nonlinear path (derivation._is_linear_graph).
             syms = [s for s in term.free_symbols if s in self.input_set]
             if not syms:
                 raise DerivationError(
@@ -107,9 +109,6 @@ class ElementLaws:
                     "constant source); name one of its symbols an input (inputs=[...]) or "
                     "measure the variables from the equilibrium it sets"
                 )
-            if len(syms) != 1 or not (term / syms[0]).free_symbols.isdisjoint(self.input_set):
-                raise DerivationError(f"{el.type} {el.id}: its parameter {p} is not linear in "
-                                      "the inputs")
             out = out + self.leaf(syms[0]) * (term / syms[0])
         return out
 

@@ -78,6 +78,10 @@ def _solve_nonlinear(graph, laws, values, rates, states, inputs, z_syms, w_syms)
         equations = []
         for w, sid in w_syms.items():
             el = graph.elements[sid]
+            if el.law is not None:  # its output would need the inverse law's derivative
+                raise DerivationError(f"{el.type} {sid}: a nonlinear law in derivative causality "
+                                      "is not supported; give the element integral causality "
+                                      "(a small compliance or mass next to it) or a linear law")
             var = laws.output_of(sid)
             given = values[laws.input_of(sid)].xreplace(solution)
             if given.free_symbols & set(w_syms):

@@ -18,13 +18,13 @@ from typing import Any
 import sympy as sp
 
 from ..core import ParameterError, parse_expr, symbol
-from .derived import Derived
+from .derived import DerivedEquations
 from .symbols import bond_symbol, rate_symbol
 
 KINDS = ("effort", "flow", "power", "state", "rate")
 
 
-def output_expr(eq: Derived, name: str, spec: Any) -> sp.Expr:
+def output_expr(eq: DerivedEquations, name: str, spec: Any) -> sp.Expr:
     """The expression of the output ``name`` given by ``spec`` (see the module docstring)."""
     if isinstance(spec, (str, sp.Expr)):
         return _output_from_expression(eq, name, spec)
@@ -65,7 +65,7 @@ def output_expr(eq: Derived, name: str, spec: Any) -> sp.Expr:
     return sp.expand(e * f * rho)
 
 
-def _output_from_expression(eq: Derived, name: str, text: str | sp.Expr) -> sp.Expr:
+def _output_from_expression(eq: DerivedEquations, name: str, text: str | sp.Expr) -> sp.Expr:
     expr = parse_expr(text, f"output {name}")
     subs = {bond_symbol(eq.graph, var): v for var, v in eq.values.items()}
     subs.update({rate_symbol(s): r for s, r in zip(eq.states, eq.rhs, strict=True)})

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..causality import Variable
-from .derived import Derived
+from .derived import DerivedEquations
 from .laws import ElementLaws
 from .lincomb import as_expr
 from .symbols import bond_symbol, dot_latex, t
@@ -36,7 +36,7 @@ class DerivationStep:
     reason: str = ""
 
 
-def element_equations(eq: Derived) -> list[tuple[str, sp.Eq]]:
+def element_equations(eq: DerivedEquations) -> list[tuple[str, sp.Eq]]:
     """Reading 1: ``(element id, law)`` for each bond variable, in the causal order."""
     g = eq.graph
     laws = ElementLaws(g, eq.causality, lambda s: s, nonlinear=True, inputs=eq.inputs)
@@ -58,7 +58,7 @@ def element_equations(eq: Derived) -> list[tuple[str, sp.Eq]]:
     return out
 
 
-def derivation(eq: Derived) -> list[DerivationStep]:
+def derivation(eq: DerivedEquations) -> list[DerivationStep]:
     """Reading 2: each state's rate, substitution by substitution."""
     g = eq.graph
     local = {law.lhs: law.rhs for _, law in element_equations(eq)}
@@ -83,7 +83,7 @@ def derivation(eq: Derived) -> list[DerivationStep]:
     return steps
 
 
-def derivation_latex(eq: Derived) -> str:
+def derivation_latex(eq: DerivedEquations) -> str:
     """Reading 2 as LaTeX ``aligned`` blocks, one per storage element."""
     blocks = []
     for step in derivation(eq):

@@ -22,35 +22,19 @@ import numpy as np
 import sympy as sp
 from sympy.solvers.solveset import NonlinearError
 
-from ..causality import CausalityResult, Variable
-from ..core import BondGraph, GraphError, NonlinearModelError, ParameterError, parse_expr
+from ..core import GraphError, NonlinearModelError, ParameterError, parse_expr
 from ..core.pipeline import stage
 from . import readings
+from .derived import DerivedEquations
 from .energy import EnergyBalance, energy_balance
 from .lincomb import LinComb
 from .symbols import dot_latex
 
 
 @dataclass
-class StateEquations:
-    """``d(states)/dt = rhs(states, inputs)`` with the bond variables' values.
+class StateEquations(DerivedEquations):
+    """The derived equations (see :class:`DerivedEquations`) and what is read from them."""
 
-    ``values`` maps each bond variable ``(kind, bond)`` to its expression in the states and
-    inputs, in the order the causal graph computes them. ``input_rates`` are the symbols
-    ``du/dt`` of inputs whose rates storage elements in derivative causality need.
-    """
-
-    graph: BondGraph
-    causality: CausalityResult
-    states: list[sp.Symbol]
-    inputs: list[sp.Symbol]
-    parameters: list[sp.Symbol]
-    rhs: sp.Matrix
-    outputs: dict[str, sp.Expr]
-    values: dict[Variable, sp.Expr]
-    is_linear: bool
-    input_rates: list[sp.Symbol] = field(default_factory=list)
-    linear_rates: list[LinComb] | None = field(default=None, repr=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def _remember(self, key: str, compute: Any) -> Any:
