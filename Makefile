@@ -15,7 +15,8 @@ BOOK_ENV   := $(KERNEL_ENV) BONDGRAPH_TEACH_STATIC=1
 SUDO       := $(shell test "$$(id -u)" = 0 || echo sudo)
 APT_GET    := $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get
 
-.PHONY: test book lab venv lint unit coverage notebooks browser js chromium clean
+.PHONY: test book lab venv lint unit coverage notebooks browser jupyterlab student assignments \
+        js chromium clean
 
 venv: $(STAMP)
 
@@ -28,15 +29,17 @@ $(STAMP): requirements.txt pyproject.toml
 lint: venv
 	$(BIN)/ruff check bondgraph_teach tests benchmarks tools
 
-# The unit and property tests, and every docstring example of the package (doctests).
+# The unit and property tests, every docstring example of the package (doctests), and the
+# student edition and autograding tests (tests/test_student_edition.py, test_assignments.py).
 unit: venv
 	$(BIN)/python -m pytest -q -p no:cacheprovider -n 2 --doctest-modules tests bondgraph_teach \
-	    --ignore=tests/test_browser.py
+	    --ignore=tests/test_browser.py --ignore=tests/test_jupyterlab.py
 
 # Line coverage of the package by the unit tests (not part of `make test`).
 coverage: venv
 	$(BIN)/python -m pytest -q -p no:cacheprovider -n 2 --doctest-modules tests bondgraph_teach \
-	    --ignore=tests/test_browser.py --cov=bondgraph_teach --cov-report=term-missing:skip-covered
+	    --ignore=tests/test_browser.py --ignore=tests/test_jupyterlab.py \
+	    --cov=bondgraph_teach --cov-report=term-missing:skip-covered
 
 # Every notebook under book/ in a fresh kernel (live sliders), as the issue asks.
 notebooks: venv
@@ -46,7 +49,22 @@ notebooks: venv
 browser: book chromium
 	$(BIN)/python -m pytest -q tests/test_browser.py
 
-test: lint unit notebooks browser
+# Four chapters in JupyterLab in headless Chromium, as a student runs, saves and reopens them
+# (tests/test_jupyterlab.py: its own server on a free port, stopped at the end; no network).
+jupyterlab: venv chromium
+	$(KERNEL_ENV) $(BIN)/python -m pytest -q -p no:cacheprovider tests/test_jupyterlab.py
+
+test: lint unit notebooks student browser jupyterlab
+
+# The student edition: every chapter without solutions or hidden checks, and a README.
+student: venv
+	$(BIN)/python tools/student_edition.py _build/student
+
+# Autograded assignments (otter-grader) of the checked exercises: _build/assignments/<chapter>/
+# with the master notebook, dist/student/ (the release) and dist/autograder/ (for `otter run`).
+assignments: venv
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(KERNEL_ENV) $(BIN)/python tools/assignments.py \
+	    _build/assignments
 
 # Offline reading: tools/fetch_js.sh unpacks pinned require.js, @jupyter-widgets/html-manager
 # and MathJax from the npm registry into tools/js/static/offline/ (gitignored); the Sphinx
@@ -79,8 +97,14 @@ book: venv js $(PKG_STAMP)
 chromium:
 	@test -x /usr/bin/chromium || ($(APT_GET) update -qq && $(APT_GET) install -y -qq chromium)
 
+# JupyterLab on the chapters as a student uses it. The book's JupyterLab settings
+# (binder/overrides.json: widget state saved with the notebook) go into the venv; BLAS runs one
+# thread per kernel (two threads on two cores made the full car 1.6x slower).
+LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings
+BLAS_ENV     := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 lab: venv
-	$(KERNEL_ENV) $(BIN)/jupyter lab book/
+	mkdir -p $(LAB_SETTINGS) && cp binder/overrides.json $(LAB_SETTINGS)/overrides.json
+	$(KERNEL_ENV) $(BLAS_ENV) $(BIN)/jupyter lab book/
 
 clean:
 	rm -rf _build

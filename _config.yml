@@ -25,6 +25,7 @@ exclude_patterns:
   - bondgraph_teach
   - bondgraph_teach.egg-info
   - "**.ipynb_checkpoints"
+  - binder
 
 execute:
   execute_notebooks: cache   # re-execute a notebook only when its code changed
@@ -48,13 +49,19 @@ parse:
 bibtex_bibfiles:
   - references.bib
 
+# Launch buttons only where they work. Binder and Colab build from the public repository named
+# under `repository:`; until the book is published there, the buttons would open an error, so
+# their URLs are empty (no button). Once it is public, set binderhub_url to
+# "https://mybinder.org" (binder/ holds runtime.txt, a slim requirements.txt and postBuild) and
+# colab_url to "https://colab.research.google.com" (each chapter's first cell installs the
+# package on Colab).
 launch_buttons:
   notebook_interface: jupyterlab
-  binderhub_url: "https://mybinder.org"
+  binderhub_url: ""
   # A JupyterHub button appears when this names a hub (e.g. https://hub.your-university.edu);
   # it is empty here because the book has no hub of its own.
   jupyterhub_url: ""
-  colab_url: "https://colab.research.google.com"
+  colab_url: ""
   thebe: false
 
 repository:

@@ -1,0 +1,86 @@
+"""The chapters in JupyterLab as a student sees them (acceptance test of issue 13).
+
+A private JupyterLab server (free port, token, every cell rendered: `windowingMode` none, no
+network needed) serves copies of four chapters. Each is opened in headless Chromium and run
+(Run All); then the page must show no raw MyST directive text, no glue role, no "model not
+found", no error output, and every solution closed. The notebook is saved, reopened with no
+kernel running and must show its figures (widget state saved: binder/overrides.json).
+Screenshots go to `_build/jupyterlab/`.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+import jupyterlab_session as lab  # noqa: E402
+
+SHOTS = ROOT / "_build" / "jupyterlab"
+CHAPTERS = ["causality", "quarter-car-2dof", "full-car", "handling"]
+RAW_MYST = re.compile(r"[`:]{3,}\s*\{|^:(class|label|name):|\{glue(:\w+)?\}"
+                      r"|\{(ref|eq|numref|term|cite)\}`", re.M)
+
+if not Path(lab.CHROMIUM).exists():
+    pytest.skip(f"no Chromium at {lab.CHROMIUM}", allow_module_level=True)
+sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
+pytest.importorskip("jupyterlab_myst", reason="jupyterlab-myst is not installed")
+
+
+@pytest.fixture(scope="module")
+def server() -> Iterator[str]:
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    with lab.jupyterlab([ROOT / "book" / f"{name}.ipynb" for name in CHAPTERS]) as (url, _):
+        yield url
+
+
+@pytest.fixture(scope="module")
+def page(server: str) -> Iterator[object]:
+    with sync_api.sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=lab.CHROMIUM,
+                                     args=["--no-sandbox", "--disable-gpu"])
+        yield browser.new_page(viewport={"width": 1400, "height": 900})
+        browser.close()
+
+
+def notebook_text(page) -> str:
+    return page.inner_text(".jp-Notebook")
+
+
+def shown_images(page) -> int:
+    return page.evaluate("""() => [...document.querySelectorAll('.jp-Notebook .jp-OutputArea img')]
+        .filter(i => i.complete && i.naturalWidth > 0 && i.getBoundingClientRect().width > 0)
+        .length""")
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_chapter_reads_runs_and_reopens(server: str, page, chapter: str) -> None:
+    url = server.format(name=f"{chapter}.ipynb")
+    lab.open_notebook(page, url)
+    assert not page.query_selector(".jp-Dialog"), "a dialog opened with the notebook"
+    state = lab.run_all(page)
+    assert not state["errors"], state["errors"]
+    assert state["pending"] == 0 and state["cells"] > 5
+    page.screenshot(path=str(SHOTS / f"{chapter}-run.png"))
+    text = notebook_text(page)
+    raw = [m.group(0) for m in RAW_MYST.finditer(text)]
+    assert not raw, f"raw MyST in the page: {raw[:5]}"
+    assert "model not found" not in text
+    solutions = page.evaluate("""() => [...document.querySelectorAll('.jp-Notebook details')]
+        .filter(d => /Solution/.test(d.querySelector('summary')?.textContent || ''))
+        .map(d => d.open)""")
+    assert solutions and not any(solutions), solutions
+    figures = shown_images(page)
+    assert figures > 0
+
+    lab.save_and_close(page)
+    lab.open_notebook(page, url)
+    page.wait_for_timeout(2000)
+    page.screenshot(path=str(SHOTS / f"{chapter}-reopened.png"))
+    assert "model not found" not in notebook_text(page)
+    assert shown_images(page) >= figures
