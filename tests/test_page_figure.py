@@ -116,3 +116,17 @@ def test_bad_sliders_and_outputs_are_named():
         page_explorer(model, [], frequency_outputs=["a_seat"])
     with pytest.raises(ParameterError, match="need the samples"):
         page_explorer(model, [], time_outputs=["susp"])
+
+
+def test_every_ride_chapter_has_a_page_explorer_with_defaults_in_the_middle():
+    from bondgraph_teach.views.ride_page_figures import PAGE_EXPLORERS
+
+    for name, build in PAGE_EXPLORERS.items():
+        figure = build()
+        model = getattr(bgt.vehicles, name)()
+        assert len(figure.config["sliders"]) >= 3, name
+        for s in figure.config["sliders"]:
+            assert s["steps"] >= 25
+            middle = np.sqrt(s["lo"] * s["hi"])
+            assert abs(middle / model.defaults[s["name"]] - 1.0) < 1e-12, (name, s["name"])
+        assert len(figure._repr_html_()) < 400_000, name  # pages stay light

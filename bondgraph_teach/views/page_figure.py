@@ -140,13 +140,15 @@ def page_explorer(
     freqs: Any = None,
     width: int = 960,
     integrals: dict[str, str] | None = None,
+    labels: dict[str, str] | None = None,
 ) -> PageFigure:
     """An explorer of ``model`` with ``sliders``: the magnitude of the frequency responses
     from input ``input`` to ``frequency_outputs`` and the time responses of
     ``time_outputs`` to the inputs ``u`` (samples at the uniform times ``t``, one column per
     input; scaled by ``time_scale`` for display, e.g. 1000 for mm). ``integrals`` adds
     outputs that integrate an output or an input exactly (``{"z_body": "v_body"}``), for
-    displacements of models whose outputs are velocities."""
+    displacements of models whose outputs are velocities. ``labels`` names the curves
+    (default: the output names)."""
     eq = model.equations()
     integrals = dict(integrals or {})
     names = list(eq.outputs) + list(integrals)
@@ -160,6 +162,10 @@ def page_explorer(
         s.check(model.defaults[s.name])
     used = {p.name for p in eq.parameters}
     defaults = {k: v for k, v in model.defaults.items() if k in used}
+
+    def label(output: str) -> str:
+        return (labels or {}).get(output, output)
+
     freqs = np.logspace(-1, np.log10(30.0), 200) if freqs is None else np.asarray(freqs, float)
     config: dict[str, Any] = {
         "defaults": defaults, "width": width,
@@ -172,7 +178,8 @@ def page_explorer(
     if frequency_outputs:
         config["frequency"] = {"freqs": freqs.tolist(), "input": input, "log": True,
                                "rows": [names.index(o) for o in frequency_outputs],
-                               "labels": list(frequency_outputs), "ylabel": frequency_label,
+                               "labels": [label(o) for o in frequency_outputs],
+                               "ylabel": frequency_label,
                                "title": "frequency response"}
     if time_outputs:
         if t is None or u is None:
@@ -181,7 +188,7 @@ def page_explorer(
         U = np.asarray(u, float).reshape(t.size, -1)
         config["time"] = {"t": t.tolist(), "U": U.tolist(), "scale": time_scale,
                           "rows": [names.index(o) for o in time_outputs],
-                          "labels": list(time_outputs), "ylabel": time_label,
+                          "labels": [label(o) for o in time_outputs], "ylabel": time_label,
                           "title": "time response"}
     png = _fallback_png(_numeric_model(eq, integrals, defaults), config)
     return PageFigure(config, model_javascript(eq, integrals=integrals), png)

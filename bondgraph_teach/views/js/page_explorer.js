@@ -77,7 +77,9 @@
     const width = Math.max(300, Math.min(config.width, (el.clientWidth || config.width) - 8));
     fallback.hidden = true;
     live.hidden = false;
-    const chartWidth = config.time ? Math.floor(width / 2) - 8 : width;
+    // two panels side by side on a wide page, one above the other on a phone
+    const chartWidth = config.time && config.frequency && width >= 700
+      ? Math.floor(width / 2) - 8 : width;
     const fChart = config.frequency ? chart(el.querySelector(".bgt-chart-f"),
       config.frequency.title, "frequency (Hz)", config.frequency.ylabel,
       config.frequency.labels, true, config.frequency.log, chartWidth,
