@@ -24,7 +24,7 @@ mode shapes, model figures).
 
 from __future__ import annotations
 
-from .explorer_spec import ExplorerSpec, ride_model, show
+from .explorer_spec import BUMP_FS, FREQS, ExplorerSpec, ride_model, show
 from .ride_chapter import (
     equations_latex,
     latex_name,
@@ -42,7 +42,7 @@ from .ride_figures import (
     random_road_explorer,
 )
 
-__all__ = ["EXPLORERS", "ExplorerSpec", "equations_latex", "full_car_explorer",
+__all__ = ["BUMP_FS", "EXPLORERS", "FREQS", "ExplorerSpec", "equations_latex", "full_car_explorer",
            "half_car_explorer", "latex_name", "mode_displacements", "mode_shape_figure",
            "model_figure", "pitch_plane_explorer", "quarter_car_1dof_explorer",
            "quarter_car_2dof_explorer", "random_road_explorer", "ride_model", "show"]
