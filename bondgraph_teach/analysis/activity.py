@@ -24,10 +24,12 @@ from typing import Any
 import numpy as np
 import sympy as sp
 from scipy.integrate import trapezoid
+from sympy.printing.numpy import NumPyPrinter
 
 from ..core.errors import ParameterError
 from ..core.graph import BondGraph
 from ..equations import state_equations
+from .linear import LinearModel
 from .simulation import simulate
 
 #: element types whose activity counts in the index (the ones a reduction may remove)
@@ -105,12 +107,15 @@ def parameter_values(subject: Any, scenario: Scenario) -> dict[str, float]:
     return {k: float(v) for k, v in scenario.params.items()}
 
 
-def run(subject: Any, scenario: Scenario, solver: str = "auto") -> Trajectory:
+def run(subject: Any, scenario: Scenario, solver: str = "auto",
+        outputs: bool = True) -> Trajectory:
     """Simulate ``subject`` (model or graph) through ``scenario``.
 
     With ``solver="auto"`` a linear graph without input rates uses the exact linear time
     response; any other, or any with ``solver="ode"``, uses :func:`~.simulation.simulate`
-    (LSODA, inputs interpolated between the samples) reporting at the samples.
+    (LSODA, inputs interpolated between the samples) reporting at the samples. With
+    ``outputs=False`` a linear run gives the states only (it skips the output matrices,
+    0.45 s of the full car's first run).
     """
     if solver not in ("auto", "ode"):
         raise ParameterError(f"solver must be 'auto' or 'ode', not {solver!r}")
@@ -124,9 +129,9 @@ def run(subject: Any, scenario: Scenario, solver: str = "auto") -> Trajectory:
     U = scenario.input_samples(names)
     start = time.perf_counter()
     if solver == "auto" and eq.is_linear and not eq.input_rates:
-        lm = eq.linear(params)
+        lm = eq.linear(params) if outputs else _state_model(eq, params)
         r = lm.time_response(scenario.t, U, x0=dict(scenario.x0 or {}) or None)
-        X, Y = r.x, (r.y if eq.outputs else np.zeros((scenario.t.size, 0)))
+        X, Y = r.x, (r.y if eq.outputs and outputs else np.zeros((scenario.t.size, 0)))
     else:
         t = scenario.t
         functions = {n: _interpolant(t, U[:, i]) for i, n in enumerate(names)}
@@ -138,7 +143,19 @@ def run(subject: Any, scenario: Scenario, solver: str = "auto") -> Trajectory:
             np.zeros((t.size, 0))
     seconds = time.perf_counter() - start
     return Trajectory(scenario.t, X, U, Y, [s.name for s in eq.states], names,
-                      list(eq.outputs), seconds)
+                      list(eq.outputs) if outputs or not eq.is_linear else [], seconds)
+
+
+def _state_model(eq: Any, params: dict[str, float]) -> LinearModel:
+    """The linear model of the states alone (A and B, no outputs), its code kept."""
+    key = "activity:state_model"
+    if key not in eq._cache:
+        eq._cache[key] = sp.lambdify([list(eq.parameters)], [eq.A, eq.B], modules="numpy")
+    A, B = (np.atleast_2d(np.asarray(m, dtype=float))
+            for m in eq._cache[key]([params[p.name] for p in eq.parameters]))
+    n, m = len(eq.states), len(eq.inputs)
+    return LinearModel(A.reshape(n, n), B.reshape(n, m), states=[s.name for s in eq.states],
+                       inputs=[u.name for u in eq.inputs])
 
 
 def _interpolant(t: np.ndarray, values: np.ndarray) -> Callable[[float], float]:
@@ -159,7 +176,8 @@ def bond_variables(eq: Any) -> tuple[list[str], Callable]:
         exprs = [eq.values[(kind, b)] for b in bonds for kind in ("e", "f")]
         rates = list(eq.input_rates)
         args = [list(eq.states), list(eq.inputs), rates, list(eq.parameters)]
-        fn = sp.lambdify(args, exprs, modules="numpy")
+        # terms printed unsorted: 0.14 s instead of 0.31 s for the full car's 142 variables
+        fn = sp.lambdify(args, exprs, modules="numpy", printer=NumPyPrinter({"order": "none"}))
         eq._cache[key] = (bonds, fn, rates)
     bonds, fn, rates = eq._cache[key]
 
@@ -294,7 +312,7 @@ def activity(subject: Any, scenario: Scenario) -> ActivityResult:
     sample finely enough for the fastest mode (ten samples a period or more).
     """
     eq = equations_of(subject)
-    traj = run(subject, scenario)
+    traj = run(subject, scenario, outputs=False)
     values = parameter_values(subject, scenario)
     bonds, evaluate = bond_variables(eq)
     E, F = evaluate(traj.t, traj.x, traj.u, values)

@@ -316,4 +316,4 @@ def reduce(subject: Any, scenario: Scenario | None = None, *, keep: float | None
     kept_x0 = {k: v for k, v in (scenario.x0 or {}).items() if k in states}
     reduced_run = run(reduced, dataclasses.replace(scenario, x0=kept_x0 or None))
     return Reduction(subject, reduced, removals, result,
-                     compare(result.trajectory, reduced_run))
+                     compare(run(subject, scenario), reduced_run))
