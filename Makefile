@@ -52,7 +52,8 @@ browser: book chromium
 # Four chapters in JupyterLab in headless Chromium, as a student runs, saves and reopens them
 # (tests/test_jupyterlab.py: its own server on a free port, stopped at the end; no network).
 jupyterlab: venv chromium
-	$(KERNEL_ENV) $(BIN)/python -m pytest -q -p no:cacheprovider tests/test_jupyterlab.py
+	$(KERNEL_ENV) BONDGRAPH_TEACH_JUPYTERLAB=1 $(BIN)/python -m pytest -q -p no:cacheprovider \
+	    tests/test_jupyterlab.py
 
 test: lint unit notebooks student browser jupyterlab
 

@@ -6,10 +6,14 @@ network needed) serves copies of four chapters. Each is opened in headless Chrom
 found", no error output, and every solution closed. The notebook is saved, reopened with no
 kernel running and must show its figures (widget state saved: binder/overrides.json).
 Screenshots go to `_build/jupyterlab/`.
+
+It takes minutes and starts a server and a browser, so it runs only when asked:
+`make jupyterlab` (part of `make test`) sets BONDGRAPH_TEACH_JUPYTERLAB=1.
 """
 
 from __future__ import annotations
 
+import os
 import re
 import sys
 from collections.abc import Iterator
@@ -26,6 +30,9 @@ CHAPTERS = ["causality", "quarter-car-2dof", "full-car", "handling"]
 RAW_MYST = re.compile(r"[`:]{3,}\s*\{|^:(class|label|name):|\{glue(:\w+)?\}"
                       r"|\{(ref|eq|numref|term|cite)\}`", re.M)
 
+if os.environ.get("BONDGRAPH_TEACH_JUPYTERLAB") != "1":
+    pytest.skip("JupyterLab test: run it with `make jupyterlab` (BONDGRAPH_TEACH_JUPYTERLAB=1)",
+                allow_module_level=True)
 if not Path(lab.CHROMIUM).exists():
     pytest.skip(f"no Chromium at {lab.CHROMIUM}", allow_module_level=True)
 sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
