@@ -143,54 +143,59 @@ class _Procedure(Propagation):
     # -- steps 3 and 4, with backtracking ---------------------------------------------------
     def choices(self) -> None:
         """Give the R elements, then the internal bonds, a causality; backtrack on failure."""
-        items = [el.id for el in self.g.elements.values() if el.type == "R"] + list(self.g.bonds)
-        frames: list[tuple[int, tuple[int, int], str]] = []  # (item, mark, failure of first)
-        position, tries = 0, 0
+        items = [("R", el.id) for el in self.g.elements.values() if el.type == "R"] + \
+            [("bond", b) for b in self.g.bonds]
+        frames: list[tuple[int, tuple[int, int], bool]] = []  # (item, mark, second choice?)
+        position = tries = 0
         while True:
             position = self._next_open(items, position)
-            failure = self._leaf() if position == len(items) else None
-            if position < len(items):
-                mark = self.mark()
-                tries += 1
-                failure = self._option(items[position], 0, "")
+            if position == len(items):
+                failure = self._leaf()
                 if failure is None:
-                    frames.append((position, mark, ""))
-                    continue
-                failure = self._option(items[position], 1, str(failure))
+                    return
+            else:
+                failure = self._choose(items, position, frames)
                 if failure is None:
-                    frames.append((position, mark, "second"))
                     continue
-            elif failure is None:
-                return
-            position = self._backtrack(frames, items, failure)
             tries += 1
+            position = self._backtrack(frames, items, failure)
             if position is None or tries > CHOICE_BUDGET:
                 self._give_up(failure)
                 return
 
-    def _backtrack(self, frames, items, failure) -> int | None:
+    def _choose(self, items, position: int, frames: list) -> Contradiction | None:
+        """The first choice for an item, or the second when the first contradicts at once."""
+        mark = self.mark()
+        failure = self._option(items[position], 0, "")
+        if failure is None:
+            frames.append((position, mark, False))
+            return None
+        failure = self._option(items[position], 1, str(failure))
+        if failure is None:
+            frames.append((position, mark, True))
+        return failure
+
+    def _backtrack(self, frames: list, items, failure: Contradiction) -> int | None:
         """Undo the latest first choice and take its second one; the position to go on from."""
         while frames:
-            position, mark, taken = frames.pop()
+            position, mark, second = frames.pop()
             self.rollback(mark)
-            if taken:
-                continue
-            if self._option(items[position], 1, str(failure), later=True) is None:
-                frames.append((position, mark, "second"))
+            if not second and self._option(items[position], 1, str(failure), later=True) is None:
+                frames.append((position, mark, True))
                 return position
         return None
 
-    def _give_up(self, failure) -> None:
+    def _give_up(self, failure: Contradiction) -> None:
+        """Out of choices (or of budget): keep the first complete assignment, loops and all."""
         if self.fallback is None:
             raise _DeadEnd(str(failure))
         self.restore(self.fallback[0])
         self.loops = self.fallback[1]
 
-    def _next_open(self, items: list[str], position: int) -> int:
+    def _next_open(self, items: list[tuple[str, str]], position: int) -> int:
         while position < len(items):
-            item = items[position]
-            bond = only_bond(self.g, item) if item in self.g.elements else item
-            if bond not in self.strokes:
+            kind, item = items[position]
+            if (only_bond(self.g, item) if kind == "R" else item) not in self.strokes:
                 break
             position += 1
         return position
@@ -206,10 +211,12 @@ class _Procedure(Propagation):
         return Contradiction(self.loops[0][0], (), f"the junctions {ring} would set each "
                              "other's variables in a ring (a causal loop)")
 
-    def _option(self, item: str, which: int, failure: str,
+    def _option(self, entry: tuple[str, str], which: int, failure: str,
                 later: bool = False) -> Contradiction | None:
+        """Choice 0 or 1 for an R element (resistive, conductive) or an internal bond."""
+        kind, item = entry
         when = " later" if later else ""
-        if item in self.g.elements:  # an R element: resistive first, then conductive
+        if kind == "R":
             bond = only_bond(self.g, item)
             if which == 0:
                 why = (f"no storage element left: R {item} is given an arbitrary causality, "
@@ -288,9 +295,10 @@ def assign_causality(graph: BondGraph, *,
             return first.result()
         reason = (f"leads to a causal loop later ({' -> '.join(first.loops[0])}), whatever R "
                   "elements and internal bonds are chosen")
-    better = _hidden_derivative(graph, fixed, reason)
+    better, looped = _hidden_derivative(graph, fixed, reason)
     if better is not None:
         return better.result()
+    first = first or looped  # every complete assignment has a causal loop: report it
     if first is None:
         asked = ", ".join(f"{e} {c}" for e, c in fixed.items())
         raise CausalityConflict(f"no causal assignment gives {asked} causality: {detail}"
@@ -299,28 +307,31 @@ def assign_causality(graph: BondGraph, *,
 
 
 def _hidden_derivative(graph: BondGraph, fixed: Mapping[str, str],
-                       reason: str) -> _Procedure | None:
-    """A run without causal loops that puts the fewest storage elements in derivative
-    causality, or None. Subsets of one element are tried first, then of two, and so on."""
+                       reason: str) -> tuple[_Procedure | None, _Procedure | None]:
+    """The run without causal loops that puts the fewest storage elements in derivative
+    causality (subsets of one element first, then of two...), and the first complete run
+    with causal loops; either may be None."""
     candidates = [el.id for el in graph.elements.values() if el.is_storage and el.id not in fixed]
-    runs = 0
+    runs, looped = 0, None
     for size in range(1, len(candidates) + 1):
         best = None
         for chosen in combinations(candidates, size):
             runs += 1
             if runs > HIDDEN_BUDGET:
-                return best
+                return best, looped
             hidden = {e: f"integral causality of {graph[e].type} {e} {reason}: it is given "
                       "derivative causality (a hidden derivative causality)" for e in chosen}
             try:
                 proc = _run(graph, fixed, hidden)
             except (_DeadEnd, CausalityConflict):
                 continue
-            if not proc.loops and (best is None or _integral_count(proc) > _integral_count(best)):
+            if proc.loops:
+                looped = looped or proc
+            elif best is None or _integral_count(proc) > _integral_count(best):
                 best = proc
         if best is not None:
-            return best
-    return None
+            return best, looped
+    return None, looped
 
 
 def _integral_count(proc: _Procedure) -> int:
