@@ -10,32 +10,31 @@ from __future__ import annotations
 from ..core.graph import BondGraph
 
 
+def _star(title: str, source: tuple[str, str, str], junction: tuple[str, str],
+          ports: list[tuple[str, str, str]], id: str | None = None) -> BondGraph:
+    """A source on one junction with one-ports around it, each given as (type, param, id);
+    power from the source into the junction and from the junction into each one-port."""
+    g = BondGraph(title, id=id)
+    g.add(source[0], source[1], id=source[2])
+    g.add(junction[0], id=junction[1])
+    for kind, param, name in ports:
+        g.add(kind, param, id=name)
+    g.connect(source[2], junction[1])
+    for _, _, name in ports:
+        g.connect(junction[1], name)
+    return g
+
+
 def mass_spring_damper() -> BondGraph:
     """A mass on a spring and a damper, pushed by a force F (Se)."""
-    g = BondGraph("mass-spring-damper")
-    g.add("Se", "F", id="force")
-    g.add("1", id="J")
-    g.add("I", "m", id="mass")
-    g.add("C", "1/k", id="spring")
-    g.add("R", "c", id="damper")
-    g.connect("force", "J")
-    for e in ("mass", "spring", "damper"):
-        g.connect("J", e)
-    return g
+    return _star("mass-spring-damper", ("Se", "F", "force"), ("1", "J"),
+                 [("I", "m", "mass"), ("C", "1/k", "spring"), ("R", "c", "damper")])
 
 
 def series_rlc() -> BondGraph:
     """A voltage source driving a resistor, an inductor and a capacitor in series."""
-    g = BondGraph("series RLC")
-    g.add("Se", "V", id="source")
-    g.add("1", id="J")
-    g.add("R", "R", id="resistor")
-    g.add("I", "L", id="inductor")
-    g.add("C", "Cap", id="capacitor")
-    g.connect("source", "J")
-    for e in ("resistor", "inductor", "capacitor"):
-        g.connect("J", e)
-    return g
+    return _star("series RLC", ("Se", "V", "source"), ("1", "J"),
+                 [("R", "R", "resistor"), ("I", "L", "inductor"), ("C", "Cap", "capacitor")])
 
 
 def msd_chain(n: int) -> BondGraph:
@@ -68,16 +67,8 @@ def msd_chain(n: int) -> BondGraph:
 
 def parallel_rlc() -> BondGraph:
     """A current source feeding a resistor, an inductor and a capacitor in parallel."""
-    g = BondGraph("parallel RLC")
-    g.add("Sf", "I_s", id="source")
-    g.add("0", id="node")
-    g.add("R", "R", id="resistor")
-    g.add("I", "L", id="inductor")
-    g.add("C", "Cap", id="capacitor")
-    g.connect("source", "node")
-    for e in ("resistor", "inductor", "capacitor"):
-        g.connect("node", e)
-    return g
+    return _star("parallel RLC", ("Sf", "I_s", "source"), ("0", "node"),
+                 [("R", "R", "resistor"), ("I", "L", "inductor"), ("C", "Cap", "capacitor")])
 
 
 def quarter_car_1dof() -> BondGraph:
@@ -167,68 +158,55 @@ def two_tanks() -> BondGraph:
 def rigid_masses() -> BondGraph:
     """Two masses ``m1``, ``m2`` rigidly joined (one 1-junction) on a spring ``k`` and a
     damper ``c``, pushed by a force ``F``: one mass ends in derivative causality."""
-    g = BondGraph("two rigidly joined masses", id="rigid_masses")
-    g.add("Se", "F", id="force")
-    g.add("1", id="J")
-    g.add("I", "m1", id="mass1")
-    g.add("I", "m2", id="mass2")
-    g.add("C", "1/k", id="spring")
-    g.add("R", "c", id="damper")
-    g.connect("force", "J")
-    for e in ("mass1", "mass2", "spring", "damper"):
-        g.connect("J", e)
+    return _star("two rigidly joined masses", ("Se", "F", "force"), ("1", "J"),
+                 [("I", "m1", "mass1"), ("I", "m2", "mass2"), ("C", "1/k", "spring"),
+                  ("R", "c", "damper")], id="rigid_masses")
+
+
+def _transformer_chain(title: str, id: str, source: tuple[str, str, str],
+                       inertias: list[tuple[str, str, str]], ratios: list[tuple[str, str]],
+                       end: tuple[str, str, str]) -> BondGraph:
+    """A source on the first of a row of inertias (param, id, junction id), each joined to
+    the next by a transformer (param, id), the last junction ending in a one-port ``end``."""
+    g = BondGraph(title, id=id)
+    g.add(source[0], source[1], id=source[2])
+    for k, (param, name, junction) in enumerate(inertias):
+        g.add("1", id=junction)
+        g.add("I", param, id=name)
+        if k < len(ratios):
+            g.add("TF", ratios[k][0], id=ratios[k][1])
+    g.add(end[0], end[1], id=end[2])
+    g.chain(source[2], inertias[0][2], inertias[0][1])
+    for (_, tf), (_, _, here), (_, name, there) in zip(ratios, inertias, inertias[1:],
+                                                       strict=False):
+        g.chain(here, tf, there, name)
+    g.connect(inertias[-1][2], end[2])
     return g
 
 
 def lever() -> BondGraph:
     """A force ``F`` on inertia ``m1``, a lever (TF, ratio ``n``: v2 = n v1) to inertia
     ``m2`` held by a spring ``k``: one inertia ends in derivative causality."""
-    g = BondGraph("lever between two inertias", id="lever")
-    g.add("Se", "F", id="force")
-    g.add("1", id="J1")
-    g.add("I", "m1", id="mass1")
-    g.add("TF", "n", id="lever")
-    g.add("1", id="J2")
-    g.add("I", "m2", id="mass2")
-    g.add("C", "1/k", id="spring")
-    g.chain("force", "J1", "mass1")
-    g.chain("J1", "lever", "J2", "mass2")
-    g.connect("J2", "spring")
-    return g
+    return _transformer_chain("lever between two inertias", "lever", ("Se", "F", "force"),
+                              [("m1", "mass1", "J1"), ("m2", "mass2", "J2")], [("n", "lever")],
+                              ("C", "1/k", "spring"))
 
 
 def gear_train() -> BondGraph:
     """A torque ``T`` on inertia ``J1``, geared (``n1``) to ``J2``, geared (``n2``) to ``J3``
     with friction ``b``: two inertias end in derivative causality."""
-    g = BondGraph("gear train of three inertias", id="gear_train")
-    g.add("Se", "T", id="torque")
-    g.add("1", id="S1")
-    g.add("I", "J1", id="inertia1")
-    g.add("TF", "n1", id="gear1")
-    g.add("1", id="S2")
-    g.add("I", "J2", id="inertia2")
-    g.add("TF", "n2", id="gear2")
-    g.add("1", id="S3")
-    g.add("I", "J3", id="inertia3")
-    g.add("R", "b", id="friction")
-    g.chain("torque", "S1", "inertia1")
-    g.chain("S1", "gear1", "S2", "inertia2")
-    g.chain("S2", "gear2", "S3", "inertia3")
-    g.connect("S3", "friction")
-    return g
+    return _transformer_chain("gear train of three inertias", "gear_train",
+                              ("Se", "T", "torque"),
+                              [("J1", "inertia1", "S1"), ("J2", "inertia2", "S2"),
+                               ("J3", "inertia3", "S3")],
+                              [("n1", "gear1"), ("n2", "gear2")], ("R", "b", "friction"))
 
 
 def capacitor_on_source() -> BondGraph:
     """A capacitor ``Cap`` and a resistor ``R`` straight across a voltage source ``V``: the
     capacitor ends in derivative causality (its charge is ``Cap V``)."""
-    g = BondGraph("capacitor across a voltage source", id="capacitor_on_source")
-    g.add("Se", "V", id="source")
-    g.add("0", id="node")
-    g.add("C", "Cap", id="cap")
-    g.add("R", "R", id="resistor")
-    g.chain("source", "node", "cap")
-    g.connect("node", "resistor")
-    return g
+    return _star("capacitor across a voltage source", ("Se", "V", "source"), ("0", "node"),
+                 [("C", "Cap", "cap"), ("R", "R", "resistor")], id="capacitor_on_source")
 
 
 def resistor_ladder(capacitor: bool = False) -> BondGraph:

@@ -36,6 +36,13 @@ def around(model: VehicleModel, name: str, factor: float, label: str | None = No
     return Slider(name, d / factor, d * factor, label=label)
 
 
+def _axle_sliders(model: VehicleModel) -> list[Slider]:
+    """Front and rear springs and dampers: the pitch-plane and the full car's sliders."""
+    return [around(model, f"{kind}{axle}", factor, f"{where} {what} {kind[0]}_s{axle}")
+            for kind, factor, what in (("ks", 2.5, "springs"), ("cs", 4.0, "dampers"))
+            for axle, where in (("f", "front"), ("r", "rear"))]
+
+
 def _bump(speed: float, height: float, length: float, delays: list[float]) -> tuple:
     """Samples of the road velocity under each wheel (columns), each delayed by its time."""
     t = np.linspace(0.0, DURATION, int(DURATION * RATE) + 1)
@@ -43,18 +50,29 @@ def _bump(speed: float, height: float, length: float, delays: list[float]) -> tu
     return t, np.column_stack([bump.velocity(t - tau) for tau in delays])
 
 
+def _heights_page(model: VehicleModel, sliders: list[Slider], road: tuple,
+                  frequency: dict[str, str], heights: dict[str, tuple[str, str]],
+                  ratio: str) -> PageFigure:
+    """Transmissibility of the ``frequency`` outputs (name -> label) and the bump response
+    of ``heights`` (new name -> (velocity output or input it integrates, label)), in cm."""
+    t, u = road
+    labels = {**frequency, **{name: label for name, (_, label) in heights.items()}}
+    return page_explorer(
+        model, sliders, frequency_outputs=list(frequency), frequency_label=ratio,
+        time_outputs=list(heights), t=t, u=u, time_scale=100.0, time_label="height (cm)",
+        freqs=FREQS, integrals={name: rate for name, (rate, _) in heights.items()},
+        labels=labels)
+
+
 def quarter_car_1dof_page(speed: float = 10.0, height: float = 0.05,
                           length: float = 1.0) -> PageFigure:
     """Mass, spring and damper of the 1-DOF quarter car."""
     model = quarter_car_1dof()
-    t, u = _bump(speed, height, length, [0.0])
-    return page_explorer(
+    return _heights_page(
         model, [around(model, "m", 2.5, "body mass m"), around(model, "k", 3.0, "spring k"),
                 around(model, "c", 6.0, "damper c")],
-        frequency_outputs=["v_body"], frequency_label="|z_body / z_road|",
-        time_outputs=["z_body", "z_road"], t=t, u=u, time_scale=100.0,
-        time_label="height (cm)", integrals={"z_body": "v_body", "z_road": "v_r"},
-        freqs=FREQS, labels={"v_body": "body", "z_body": "body", "z_road": "road"})
+        _bump(speed, height, length, [0.0]), {"v_body": "body"},
+        {"z_body": ("v_body", "body"), "z_road": ("v_r", "road")}, "|z_body / z_road|")
 
 
 def quarter_car_2dof_page(speed: float = 10.0, height: float = 0.05,
@@ -78,18 +96,12 @@ def pitch_plane_page(speed: float = 15.0, height: float = 0.05,
     """Front and rear springs and dampers of the pitch-plane car over a bump."""
     model = pitch_plane_4dof()
     wheelbase = model.defaults["a"] + model.defaults["b"]
-    t, u = _bump(speed, height, length, [0.0, wheelbase / speed])
-    return page_explorer(
-        model, [around(model, "ksf", 2.5, "front springs k_sf"),
-                around(model, "ksr", 2.5, "rear springs k_sr"),
-                around(model, "csf", 4.0, "front dampers c_sf"),
-                around(model, "csr", 4.0, "rear dampers c_sr")],
-        frequency_outputs=["v_body_f", "v_body_r"], frequency_label="|z / z_road, front|",
-        time_outputs=["z_front", "z_rear"], t=t, u=u, time_scale=100.0,
-        time_label="body height (cm)", freqs=FREQS,
-        integrals={"z_front": "v_body_f", "z_rear": "v_body_r"},
-        labels={"v_body_f": "body over front axle", "v_body_r": "body over rear axle",
-                "z_front": "body over front axle", "z_rear": "body over rear axle"})
+    front, rear = "body over front axle", "body over rear axle"
+    return _heights_page(
+        model, _axle_sliders(model), _bump(speed, height, length, [0.0, wheelbase / speed]),
+        {"v_body_f": front, "v_body_r": rear},
+        {"z_front": ("v_body_f", front), "z_rear": ("v_body_r", rear)},
+        "|z / z_road, front|")
 
 
 def half_car_page(speed: float = 10.0, height: float = 0.05,
@@ -99,15 +111,12 @@ def half_car_page(speed: float = 10.0, height: float = 0.05,
     model = half_car_roll_4dof()
     t, u = _bump(speed, height, length, [0.0, 0.0])
     u[:, 1] = 0.0
-    return page_explorer(
+    left, right = "body, left side", "body, right side"
+    return _heights_page(
         model, [around(model, "ks", 3.0, "springs k_s"), around(model, "cs", 6.0, "dampers c_s"),
                 around(model, "Ix", 2.5, "roll inertia I_x")],
-        frequency_outputs=["v_body_l", "v_body_r"], frequency_label="|z / z_road, left|",
-        time_outputs=["z_left", "z_right"], t=t, u=u, time_scale=100.0,
-        time_label="body height (cm)", freqs=FREQS,
-        integrals={"z_left": "v_body_l", "z_right": "v_body_r"},
-        labels={"v_body_l": "body, left side", "v_body_r": "body, right side",
-                "z_left": "body, left side", "z_right": "body, right side"})
+        (t, u), {"v_body_l": left, "v_body_r": right},
+        {"z_left": ("v_body_l", left), "z_right": ("v_body_r", right)}, "|z / z_road, left|")
 
 
 def full_car_page(speed: float = 15.0, height: float = 0.05,
@@ -117,17 +126,11 @@ def full_car_page(speed: float = 15.0, height: float = 0.05,
     lag = (model.defaults["a"] + model.defaults["b"]) / speed
     t, u = _bump(speed, height, length, [0.0, 0.0, lag, lag])
     u[:, [1, 3]] = 0.0  # inputs: front left, front right, rear left, rear right
-    return page_explorer(
-        model, [around(model, "ksf", 2.5, "front springs k_sf"),
-                around(model, "ksr", 2.5, "rear springs k_sr"),
-                around(model, "csf", 4.0, "front dampers c_sf"),
-                around(model, "csr", 4.0, "rear dampers c_sr")],
-        frequency_outputs=["v_body", "v_body_fl"], frequency_label="|z / z_road, front left|",
-        time_outputs=["z_fl", "z_fr", "z_rl"], t=t, u=u, time_scale=100.0,
-        time_label="body height (cm)", freqs=FREQS,
-        integrals={"z_fl": "v_body_fl", "z_fr": "v_body_fr", "z_rl": "v_body_rl"},
-        labels={"v_body": "centre of mass", "v_body_fl": "over front left wheel",
-                "z_fl": "front left", "z_fr": "front right", "z_rl": "rear left"})
+    return _heights_page(
+        model, _axle_sliders(model), (t, u),
+        {"v_body": "centre of mass", "v_body_fl": "over front left wheel"},
+        {"z_fl": ("v_body_fl", "front left"), "z_fr": ("v_body_fr", "front right"),
+         "z_rl": ("v_body_rl", "rear left")}, "|z / z_road, front left|")
 
 
 PAGE_EXPLORERS = {
