@@ -184,11 +184,9 @@ def test_semi_active_energy_balance(semi_active_ride):
     road_power = ride.y["Ft"] * road(t)
     supplied = np.concatenate([[0.0], np.cumsum(0.5 * (road_power[1:] + road_power[:-1])
                                                 * np.diff(t))])
-    dissipation = ride.damper_power
-    dissipated = np.concatenate([[0.0], np.cumsum(0.5 * (dissipation[1:] + dissipation[:-1])
-                                                  * np.diff(t))])
     scale = np.abs(road_power).sum() * (t[1] - t[0])
-    assert np.abs(stored - (supplied - dissipated)).max() < 2e-3 * scale
+    assert np.abs(stored - (supplied - ride.dissipated)).max() < 2e-3 * scale
+    assert ride.dissipated[-1] > 0.3 * supplied.max()
 
 
 def test_semi_active_skyhook_sits_between_passive_and_ideal(semi_active_ride):

@@ -21,9 +21,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
-from ...analysis import LinearModel, compile_equations
+from ...analysis import LinearModel
 from ...core.errors import ParameterError
 from ..model import VehicleModel
 from .closed_loop import Law, actuators, output_gain
@@ -61,14 +60,16 @@ def groundhook(c_gnd: float) -> Law:
 @dataclass
 class SemiActiveRide:
     """A semi-active simulation: samples ``t``, states ``x`` (by name in ``states``), the
-    damper's total coefficient ``c`` (passive ``cs`` plus modulated), its compression rate
-    ``v_susp``, force ``force = c v_susp`` and the outputs ``y`` of the model."""
+    damper's total coefficient ``c`` (passive ``cs`` plus modulated) held from each sample
+    to the next, its compression rate ``v_susp``, force ``force = c v_susp``, the energy
+    it has ``dissipated`` since t[0] (J) and the outputs ``y`` of the model."""
 
     t: np.ndarray
     x: np.ndarray
     states: tuple[str, ...]
     c: np.ndarray
     v_susp: np.ndarray
+    dissipated: np.ndarray
     y: dict[str, np.ndarray]
 
     @property
@@ -108,38 +109,46 @@ def semi_active_coefficient(policy: str, c_sky: float, v_body: float, v_susp: fl
 def simulate_semi_active(model: VehicleModel, road, t, *, c_sky: float, c_max: float,
                          policy: str = "clipped", **overrides: float) -> SemiActiveRide:
     """A quarter car built with ``semi_active=True`` driven over ``road`` (a RoadInput,
-    its velocity the Sf flow) with semi-active skyhook: the rates are the bond graph's
-    equations, compiled once, with the modulated ``R``'s coefficient set from the state
-    at every evaluation. The passive damper ``cs`` is the least damping (``c_min``).
+    its velocity the Sf flow) with semi-active skyhook sampled at the times ``t`` (a
+    digital controller: the coefficient is chosen from the state at each sample and held
+    until the next; the passive damper ``cs`` is the least damping, ``c_min``).
+
+    The rates are the bond graph's: the derived model is linear in the states and affine in
+    the modulated coefficient, ``A(c) = A(0) + c (A(1) - A(0))`` (checked), and each
+    sample interval is one classical Runge-Kutta step (the interval should resolve the
+    wheel hop: 1 ms or less).
     """
     (name,) = actuators(model)
-    eq = model.equations()
-    compiled = compile_equations(eq)
-    values = model.parameters(**overrides)
-    p = np.array([values[k] for k in compiled.parameter_names])
-    k_sa = compiled.parameter_names.index(name)
-    c_min = values["cs"]
+    c_min = model.parameters(**overrides)["cs"]
+    lm0 = model.linear(**{**overrides, name: 0.0})
+    lm1 = model.linear(**{**overrides, name: 1.0})
+    A0, dA, Cy0, dC = lm0.A, lm1.A - lm0.A, lm0.C, lm1.C - lm0.C
+    if not np.allclose(model.linear(**{**overrides, name: c_max}).A, A0 + c_max * dA,
+                       rtol=1e-9, atol=1e-9 * np.abs(A0).max()):
+        raise ParameterError(f"{model.name}: the rates are not affine in {name}")
+    b = lm0.B[:, 0]
     corner = next(iter(model.info["corners"].values()))
-    out_names = list(compiled.output_names)
-    iv, ib = out_names.index(corner["v_susp"]), out_names.index("v_body")
-
-    def coefficient(tt: float, x: np.ndarray) -> float:
-        p[k_sa] = 0.0
-        y = compiled.outputs(tt, x, [float(road(tt))], p)
-        return semi_active_coefficient(policy, c_sky, y[ib], y[iv], c_min, c_max)
-
-    def rates(tt: float, x: np.ndarray) -> np.ndarray:
-        p[k_sa] = coefficient(tt, x) - c_min
-        return np.asarray(compiled.rhs(tt, x, [float(road(tt))], p), dtype=float)
-
+    iv, ib = lm0.outputs.index(corner["v_susp"]), lm0.outputs.index("v_body")
     t = np.asarray(t, dtype=float)
-    sol = solve_ivp(rates, (t[0], t[-1]), np.zeros(len(compiled.states)), t_eval=t,
-                    method="RK45", rtol=1e-8, atol=1e-11, max_step=float(t[1] - t[0]))
-    X = sol.y.T
-    c, ys = np.zeros(len(t)), np.zeros((len(t), len(out_names)))
-    for i, (tt, x) in enumerate(zip(t, X, strict=True)):
-        c[i] = coefficient(tt, x)
-        p[k_sa] = c[i] - c_min
-        ys[i] = compiled.outputs(tt, x, [float(road(tt))], p)
-    return SemiActiveRide(t, X, compiled.states, c, ys[:, iv],
-                          {n: ys[:, j] for j, n in enumerate(out_names)})
+    dt = np.diff(t)
+    v_road = np.asarray(road(t), dtype=float)
+    v_mid = np.asarray(road(t[:-1] + dt / 2), dtype=float)
+    X, c = np.zeros((len(t), lm0.n_states)), np.full(len(t), c_min)
+    for k in range(len(t) - 1):
+        x = X[k]
+        c[k] = semi_active_coefficient(policy, c_sky, Cy0[ib] @ x, Cy0[iv] @ x, c_min, c_max)
+        A, h = A0 + (c[k] - c_min) * dA, dt[k]
+        k1 = A @ x + b * v_road[k]
+        k2 = A @ (x + h / 2 * k1) + b * v_mid[k]
+        k3 = A @ (x + h / 2 * k2) + b * v_mid[k]
+        k4 = A @ (x + h * k3) + b * v_road[k + 1]
+        X[k + 1] = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    c[-1] = c[-2] if len(t) > 1 else c_min
+    modulated = (c - c_min)[:, None]
+    Y = X @ Cy0.T + (X @ dC.T) * modulated + np.outer(v_road, lm0.D[:, 0])
+    v_susp = Y[:, iv]
+    held = np.concatenate([c[:-1], c[-1:]])   # interval k uses c[k] at both ends
+    power_start, power_end = held[:-1] * v_susp[:-1] ** 2, held[:-1] * v_susp[1:] ** 2
+    dissipated = np.concatenate([[0.0], np.cumsum(0.5 * (power_start + power_end) * dt)])
+    return SemiActiveRide(t, X, lm0.states, c, v_susp, dissipated,
+                          {n: Y[:, j] for j, n in enumerate(lm0.outputs)})
