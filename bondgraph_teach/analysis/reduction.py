@@ -206,13 +206,15 @@ def compare(full: Trajectory, reduced: Trajectory, names: list[str] | None = Non
 @dataclass(repr=False)
 class Reduction:
     """The outcome of :func:`reduce`: the reduced model, graph and equations, what was
-    removed and why, and the validation against the full model."""
+    removed and why, the validation against the full model and the two runs."""
 
     full: Any
     reduced: Any
     removed: list[Removal]
     activity: ActivityResult
     validation: Validation
+    full_run: Trajectory | None = None
+    reduced_run: Trajectory | None = None
 
     @property
     def graph(self) -> BondGraph:
@@ -315,5 +317,6 @@ def reduce(subject: Any, scenario: Scenario | None = None, *, keep: float | None
     states = {s.name for s in equations_of(reduced).states}
     kept_x0 = {k: v for k, v in (scenario.x0 or {}).items() if k in states}
     reduced_run = run(reduced, dataclasses.replace(scenario, x0=kept_x0 or None))
-    return Reduction(subject, reduced, removals, result,
-                     compare(run(subject, scenario), reduced_run))
+    full_run = run(subject, scenario)
+    return Reduction(subject, reduced, removals, result, compare(full_run, reduced_run),
+                     full_run, reduced_run)
