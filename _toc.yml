@@ -22,6 +22,7 @@ parts:
       - file: book/half-car
       - file: book/full-car
       - file: book/random-roads
+      - file: book/which-parts-matter
   - caption: Handling
     numbered: true
     chapters:
