@@ -88,6 +88,8 @@ def test_chapter_reads_runs_and_reopens(server: str, page, chapter: str) -> None
     lab.save_and_close(page)
     lab.open_notebook(page, url)
     page.wait_for_timeout(2000)
+    first_figure = page.locator(".jp-Notebook .jp-OutputArea img").first
+    first_figure.scroll_into_view_if_needed()
     page.screenshot(path=str(SHOTS / f"{chapter}-reopened.png"))
     assert "model not found" not in notebook_text(page)
     assert shown_images(page) >= figures

@@ -134,8 +134,8 @@ def open_notebook(page, url: str, timeout_s: float = 90) -> None:
 def run_all(page, timeout_s: float = 300) -> dict:
     """Run All Cells and wait until every code cell ran (or one failed); return the state."""
     started = time.time()
-    # the command's promise resolves when the last cell has run; evaluate() waits for it
-    page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+    # not awaited: the state is polled, so that a cell that never ends is reported
+    page.evaluate("() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
     while True:
         state = page.evaluate(JS_STATE)
         if state["kernel"] == "idle" and state["running"] == 0 and (
