@@ -1,0 +1,203 @@
+"""A path-following driver on the single-track model: the ISO 3888-1 double lane change
+(cone layout and a smooth reference path), a pure-pursuit driver, and closed-loop simulation
+of the model's own (nonlinear) equations with an optional yaw-rate controller
+(:mod:`.yaw_control`) adding to the driver's steer.
+
+Cone layout used here (ISO 3888-1:2018, severe lane change, as recalled; car width w):
+section 1 (entry) 15 m long, 1.1 w + 0.25 m wide; section 2, 30 m; section 3 (offset lane)
+25 m, w + 1 m wide, its right edge 3.5 m left of section 1's; section 4, 25 m; section 5
+(exit) 15 m, 1.3 w + 0.25 m wide, its right edge on section 1's; then 15 m more.
+
+>>> course = iso3888_1_course(1.8)
+>>> [round(lane.y_right, 2) for lane in course.lanes]
+[-1.12, 2.38, -1.12]
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.errors import ParameterError
+from .handling import Path
+from .single_track import SingleTrackModel
+
+
+@dataclass(frozen=True)
+class Lane:
+    """A straight gate of cones from ``x_start`` to ``x_end`` between ``y_right`` and
+    ``y_right + width`` (m, y to the left)."""
+
+    x_start: float
+    x_end: float
+    y_right: float
+    width: float
+
+    @property
+    def y_left(self) -> float:
+        return self.y_right + self.width
+
+    @property
+    def centre(self) -> float:
+        return self.y_right + self.width / 2
+
+
+@dataclass(frozen=True)
+class Course:
+    """Lanes of cones and the total length; :meth:`reference` is a smooth centre line."""
+
+    lanes: tuple[Lane, ...]
+    length: float
+
+    def reference(self, x) -> np.ndarray:
+        """Lateral position of the reference path at ``x``: the lane centres, joined across
+        the open sections by half-cosines (continuous slope).
+
+        >>> c = iso3888_1_course(1.8)
+        >>> float(c.reference(57.5)) == c.lanes[1].centre
+        True
+        """
+        x = np.asarray(x, dtype=float)
+        y = np.full(x.shape, self.lanes[0].centre)
+        for before, after in zip(self.lanes[:-1], self.lanes[1:], strict=True):
+            s = np.clip((x - before.x_end) / (after.x_start - before.x_end), 0.0, 1.0)
+            blend = 0.5 * (1.0 - np.cos(np.pi * s))
+            inside = x >= before.x_end
+            y = np.where(inside, before.centre + (after.centre - before.centre) * blend, y)
+        return y
+
+    def violations(self, path: Path, half_width: float, half_length: float) -> list[str]:
+        """Gates whose cones the car touches: its body (a rectangle of the given half
+        sizes about the CG, turned by the heading) compared with each gate's edges.
+
+        >>> c = iso3888_1_course(1.8)
+        >>> x = np.linspace(0, c.length, 500)
+        >>> on_line = Path(x / 20, x, c.reference(x), np.zeros_like(x))
+        >>> c.violations(on_line, 0.9, 2.3)
+        []
+        """
+        out = []
+        sway = half_width * np.abs(np.cos(path.psi)) + half_length * np.abs(np.sin(path.psi))
+        for k, lane in enumerate(self.lanes):
+            inside = (path.X >= lane.x_start) & (path.X <= lane.x_end)
+            if not inside.any():
+                out.append(f"gate {k + 1}: never reached")
+                continue
+            low = (path.Y - sway)[inside].min() - lane.y_right
+            high = lane.y_left - (path.Y + sway)[inside].max()
+            if low < 0 or high < 0:
+                out.append(f"gate {k + 1}: cones hit by {1000 * max(-low, -high):.0f} mm")
+        return out
+
+
+def iso3888_1_course(width: float = 1.8) -> Course:
+    """The double lane change's three gates for a car ``width`` metres wide."""
+    if width <= 0:
+        raise ParameterError(f"car width must be positive, got {width:g} m")
+    w1, w3, w5 = 1.1 * width + 0.25, width + 1.0, 1.3 * width + 0.25
+    right = -w1 / 2
+    lanes = (Lane(0.0, 15.0, right, w1), Lane(45.0, 70.0, right + 3.5, w3),
+             Lane(95.0, 110.0, right, w5))
+    return Course(lanes, 125.0)
+
+
+@dataclass
+class Drive:
+    """A closed-loop run: path, steer ``delta`` (rad, driver plus controller), the driver's
+    own steer ``delta_driver``, states and outputs of the model by name."""
+
+    path: Path
+    delta: np.ndarray
+    delta_driver: np.ndarray
+    signals: dict[str, np.ndarray]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.signals[name]
+
+
+def pure_pursuit(reference: Callable, preview: float, wheelbase: float,
+                 max_steer: float = math.radians(15.0)) -> Callable:
+    """The pure-pursuit driver: steer so that the car's arc through its position meets the
+    reference path ``preview`` metres ahead, ``delta = atan(2 L sin(eta) / l_p)`` with
+    ``eta`` the angle between the heading and the line to the target point; clipped to
+    ``max_steer`` (road-wheel angle).
+
+    >>> driver = pure_pursuit(lambda x: 0.0 * x, 10.0, 2.7)
+    >>> round(driver(0.0, 0.0, 0.0, 0.0), 12), driver(0.0, 0.0, 1.0, 0.0) < 0
+    (0.0, True)
+    """
+    def steer(t: float, x: float, y: float, psi: float) -> float:
+        target_x = x + preview
+        eta = math.atan2(float(reference(target_x)) - y, preview) - psi
+        angle = math.atan2(2.0 * wheelbase * math.sin(eta), preview)
+        return float(np.clip(angle, -max_steer, max_steer))
+    return steer
+
+
+def drive(model: SingleTrackModel, driver: Callable, duration: float, *, dt: float = 0.005,
+          controller: Callable | None = None, y0: float = 0.0, **overrides: float) -> Drive:
+    """Simulate the model's own equations (compiled once) with the driver in the loop.
+
+    ``driver(t, X, Y, psi) -> delta`` (rad): a path follower such as :func:`pure_pursuit`,
+    or an open-loop steer such as ``lambda t, *_: step(t)``. The driver and the
+    ``controller(delta_driver, signals) -> delta`` are sampled every
+    ``dt`` and their steer held until the next sample (a digital controller); each sample
+    interval is a classical Runge-Kutta step of the momenta and of the ground-plane
+    position X' = u cos psi - v sin psi, Y' = u sin psi + v cos psi, psi' = r.
+    """
+    compiled = model.compiled()
+    values = model.parameters(**overrides)
+    p = [values[k] for k in compiled.parameter_names]
+    m, iz, u = values["m"], values["Iz"], values["u"]
+    steps = int(round(duration / dt))
+    t = np.arange(steps + 1) * dt
+    X = np.zeros((steps + 1, 5))
+    X[0, 3] = y0
+    delta, delta_driver = np.zeros(steps + 1), np.zeros(steps + 1)
+    names = list(compiled.output_names)
+
+    def rates(state: np.ndarray, steer: float) -> np.ndarray:
+        pv, pr, _, _, psi = state
+        dp = compiled.rhs(0.0, state[:2], [steer], p)
+        v, r = pv / m, pr / iz
+        return np.array([dp[0], dp[1], u * math.cos(psi) - v * math.sin(psi),
+                         u * math.sin(psi) + v * math.cos(psi), r])
+
+    for k in range(steps):
+        x = X[k]
+        delta_driver[k] = driver(t[k], x[2], x[3], x[4])
+        steer = delta_driver[k]
+        if controller is not None:
+            y = compiled.outputs(0.0, x[:2], [steer], p)
+            steer = controller(delta_driver[k], dict(zip(names, y, strict=True)))
+        delta[k] = steer
+        k1 = rates(x, steer)
+        k2 = rates(x + dt / 2 * k1, steer)
+        k3 = rates(x + dt / 2 * k2, steer)
+        k4 = rates(x + dt * k3, steer)
+        X[k + 1] = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    delta[-1], delta_driver[-1] = delta[-2], delta_driver[-2]
+    Y = np.array([compiled.outputs(0.0, x[:2], [d], p) for x, d in zip(X, delta, strict=True)])
+    signals = {n: Y[:, j] for j, n in enumerate(names)}
+    signals.update(p_v=X[:, 0], p_r=X[:, 1])
+    return Drive(Path(t, X[:, 2], X[:, 3], X[:, 4]), delta, delta_driver, signals)
+
+
+def double_lane_change(model: SingleTrackModel | None = None, speed: float = 20.0,
+                       duration: float | None = None, preview_time: float = 0.6,
+                       width: float = 1.8, controller: Callable | None = None,
+                       **overrides: float) -> tuple[Drive, Course]:
+    """The pure-pursuit driver through the ISO 3888-1 course at ``speed`` (m/s; default car:
+    the Magic Formula single-track model), for the course length unless ``duration``."""
+    from .single_track import single_track
+
+    model = model or single_track("magic")
+    course = iso3888_1_course(width)
+    values = model.parameters(**overrides)
+    driver = pure_pursuit(course.reference, preview_time * speed, values["a"] + values["b"])
+    run = drive(model, driver, duration or course.length / speed, controller=controller,
+                **{**overrides, "u": speed})
+    return run, course

@@ -1,0 +1,91 @@
+"""The driver and yaw-rate control on the single-track model: the ISO 3888-1 course, the
+pure-pursuit driver through it, the linear design and the nonlinear car at the limit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from bondgraph_teach.core.errors import ParameterError
+from bondgraph_teach.vehicles.driver import (
+    double_lane_change,
+    drive,
+    iso3888_1_course,
+    pure_pursuit,
+)
+from bondgraph_teach.vehicles.handling import Path, rearward_cg, step_steer, vehicle_path
+from bondgraph_teach.vehicles.single_track import single_track
+from bondgraph_teach.vehicles.yaw_control import (
+    linear_closed_loop,
+    reference_gain,
+    yaw_rate_controller,
+)
+
+HALF_WIDTH, HALF_LENGTH = 0.9, 2.3
+
+
+def test_course_dimensions():
+    course = iso3888_1_course(1.8)
+    widths = [lane.width for lane in course.lanes]
+    assert widths == pytest.approx([1.1 * 1.8 + 0.25, 1.8 + 1.0, 1.3 * 1.8 + 0.25])
+    assert course.lanes[1].y_right - course.lanes[0].y_right == pytest.approx(3.5)
+    assert [(lane.x_start, lane.x_end) for lane in course.lanes] == [(0, 15), (45, 70),
+                                                                      (95, 110)]
+    with pytest.raises(ParameterError, match="width"):
+        iso3888_1_course(-1.0)
+
+
+def test_violations_sees_a_car_that_goes_straight():
+    course = iso3888_1_course(1.8)
+    x = np.linspace(0.0, course.length, 400)
+    straight = Path(x / 20.0, x, np.zeros_like(x), np.zeros_like(x))
+    hits = course.violations(straight, HALF_WIDTH, HALF_LENGTH)
+    assert hits and hits[0].startswith("gate 2")
+
+
+def test_pure_pursuit_steers_towards_the_path():
+    driver = pure_pursuit(lambda x: 1.0 + 0.0 * x, 10.0, 2.68)
+    assert driver(0.0, 0.0, 0.0, 0.0) > 0          # path to the left: steer left
+    assert driver(0.0, 0.0, 2.0, 0.0) < 0
+    assert abs(driver(0.0, 0.0, -50.0, 0.0)) == pytest.approx(np.radians(15.0))
+
+
+@pytest.mark.parametrize("speed", [15.0, 20.0])
+def test_driver_completes_the_lane_change(speed):
+    run, course = double_lane_change(speed=speed, preview_time=0.5)
+    assert course.violations(run.path, HALF_WIDTH, HALF_LENGTH) == []
+    assert run.path.X[-1] == pytest.approx(course.length, rel=0.01)
+
+
+def test_drive_path_matches_the_handling_path_integration():
+    car = single_track("magic")
+    st = step_steer(np.radians(1.0), 0.2, 0.1)
+    run = drive(car, lambda t, *_: float(st(t)), 3.0, dt=0.002)
+    v, r = run["v"], run["r"]
+    by_trapezoid = vehicle_path(run.path.t, car.defaults["u"], v, r)
+    assert np.abs(by_trapezoid.Y - run.path.Y).max() < 1e-3
+    reference = car.simulate((0.0, 3.0), lambda t: float(st(t)), t_eval=run.path.t[::50],
+                             max_step=0.002)
+    # the steer is held over each 2 ms sample: during the 0.1 s ramp it lags by about 1 ms
+    np.testing.assert_allclose(run["r"][::50], reference["r"], atol=1e-2 * np.abs(r).max())
+
+
+def test_yaw_control_stabilises_the_linear_oversteering_car():
+    car = single_track()
+    over = {**rearward_cg(car, car.defaults["b"] - car.defaults["a"]), "u": 45.0}
+    assert car.critical_speed(**over) < 45.0
+    assert linear_closed_loop(car, 0.0, **over).eigenvalues().real.max() > 0
+    closed = linear_closed_loop(car, 0.3, reference_gain(car, u=45.0), **over)
+    assert closed.eigenvalues().real.max() < 0
+
+
+def test_yaw_control_keeps_the_nonlinear_car_from_spinning():
+    car = single_track("magic")
+    over = {**rearward_cg(car, car.defaults["b"] - car.defaults["a"]), "u": 20.0}
+    st = step_steer(np.radians(3.0), 0.5, 0.1)        # ISO 7401-style step, 0.1 s ramp
+    open_loop = drive(car, lambda t, *_: float(st(t)), 8.0, **over)
+    controller = yaw_rate_controller(car, 0.3, u=20.0)
+    closed = drive(car, lambda t, *_: float(st(t)), 8.0, controller=controller, **over)
+    assert np.degrees(np.abs(open_loop["beta"]).max()) > 10.0   # the open loop spins
+    assert np.degrees(np.abs(closed["beta"]).max()) < 3.0
+    assert np.abs(closed["a_y"]).max() < 0.81 * 9.81
