@@ -10,6 +10,7 @@ exception or hang.
 from __future__ import annotations
 
 import argparse
+import resource
 import signal
 import sys
 import tempfile
@@ -69,6 +70,7 @@ def main() -> int:
     parser.add_argument("--limit", type=float, default=2.0, help="seconds a case may take")
     parser.add_argument("--seed", type=int, default=None, help="derandomize (any value)")
     args = parser.parse_args()
+    resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))  # a blow-up: MemoryError, counted
     start = time.perf_counter()
     counts, failures, slowest = run(args.n, args.limit, args.seed)
     total = sum(counts.values())

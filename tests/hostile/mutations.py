@@ -57,10 +57,14 @@ values = json_values | odd_values | st.sampled_from(HOSTILE) | st.text()
 
 
 def _places(doc: Any) -> list[tuple[Any, Any]]:
-    """Every (container, key) in the document, found without recursion."""
-    places, stack = [], [doc]
+    """Every (container, key) in the document, found without recursion (a swap may have put
+    a list inside itself: each container is visited once)."""
+    places, stack, seen = [], [doc], set()
     while stack:
         node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
         keys = list(node) if isinstance(node, dict) else range(len(node))
         for key in keys:
             places.append((node, key))
