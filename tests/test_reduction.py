@@ -90,3 +90,11 @@ def test_keep_rule_and_errors():
         without(g, ["nope"])
     text = str(reduce(g, s, threshold=1e-6))
     assert "2 states" in text or "3 -> 2" in text
+
+
+def test_one_source_holds_a_junction():
+    """Grounding spring and damper of one suspension: the second is cut, no conflict."""
+    model = quarter_car_2dof()
+    r = reduce(model, scenarios.bump(model), remove=["spring", "damper"], how="ground")
+    assert [x.how for x in r.removed] == ["ground", "cut"]
+    assert "q_s" not in [s.name for s in r.equations.states]

@@ -274,6 +274,16 @@ def how_to_remove(result: ActivityResult, element: str) -> tuple[str, str]:
     return ("cut" if small else "ground"), junction.id
 
 
+def _held(graph: BondGraph, junction: str, grounded: dict[str, str]) -> bool:
+    """Does a source already set ``junction``'s common variable (or will a grounding)?"""
+    setter = "Sf" if graph[junction].type == "1" else "Se"
+    for b in graph[junction].bonds:
+        other = graph.bonds[b].other(junction)
+        if graph[other].type == setter or grounded.get(other) == setter:
+            return True
+    return False
+
+
 def reduce(subject: Any, scenario: Scenario | None = None, *, keep: float | None = 0.99,
            threshold: float | None = None, remove: list[str] | None = None,
            how: str = "auto", result: ActivityResult | None = None) -> Reduction:
@@ -304,6 +314,8 @@ def reduce(subject: Any, scenario: Scenario | None = None, *, keep: float | None
         if how != "auto" and graph[junction].is_junction:
             chosen = how
         jtype = graph[junction].type
+        if chosen == "ground" and _held(graph, junction, grounded):
+            chosen = "cut"  # one source holds a junction; a second would conflict with it
         if chosen == "cut":
             cut.append(e)
             zeroed = {"1": "e", "0": "f"}.get(jtype)
