@@ -255,3 +255,18 @@ def test_a_dead_end_without_a_way_out_is_a_conflict(monkeypatch):
     monkeypatch.setattr(procedure, "HIDDEN_BUDGET", 0)
     with pytest.raises(bgt.CausalityConflict, match="no causal assignment exists"):
         assign_causality(gyrator_ring())
+
+
+def test_the_hidden_search_keeps_looking_for_more_integral_storage():
+    # Found by the property test: in one insertion order the first storage element tried in
+    # derivative causality forces three more into it; putting two others in derivative
+    # causality leaves two integral, and the search must find that whatever the order.
+    elements = [("J0", "1", None), ("J1", "0", None), ("J2", "1", None), ("J3", "0", None),
+                ("C1", "C", "c1"), ("I2", "I", "m2"), ("I3", "I", "m3"), ("I4", "I", "m4")]
+    bonds = [("J1", "J0", "b1", None), ("J2", "J1", "b2", None), ("J3", "J0", "b3", None),
+             ("J1", "J0", "b4", None), ("J1", "J0", "b5", None), ("C1", "J0", "b6", None),
+             ("I2", "J2", "b7", None), ("I3", "J2", "b8", None), ("I4", "J3", "b9", None)]
+    swapped = elements[:6] + [elements[7], elements[6]]
+    for order in (elements, swapped):
+        r = assign_causality(graph("two orders", order, bonds))
+        assert len(r.integral) == 2 and not r.causal_loops, r

@@ -308,13 +308,19 @@ def assign_causality(graph: BondGraph, *,
 
 def _hidden_derivative(graph: BondGraph, fixed: Mapping[str, str],
                        reason: str) -> tuple[_Procedure | None, _Procedure | None]:
-    """The run without causal loops that puts the fewest storage elements in derivative
-    causality (subsets of one element first, then of two...), and the first complete run
-    with causal loops; either may be None."""
+    """The run without causal loops with the most storage elements in integral causality,
+    and the first complete run with causal loops; either may be None.
+
+    Sets of one element are put in derivative causality first, then of two, and so on,
+    until no larger set can leave more elements integral than the best run found (an
+    element given derivative causality may force others into it by propagation).
+    """
     candidates = [el.id for el in graph.elements.values() if el.is_storage and el.id not in fixed]
-    runs, looped = 0, None
+    asked = sum(c == "integral" for c in fixed.values())
+    runs, best, looped = 0, None, None
     for size in range(1, len(candidates) + 1):
-        best = None
+        if best is not None and _integral_count(best) >= asked + len(candidates) - size:
+            break
         for chosen in combinations(candidates, size):
             runs += 1
             if runs > HIDDEN_BUDGET:
@@ -329,9 +335,7 @@ def _hidden_derivative(graph: BondGraph, fixed: Mapping[str, str],
                 looped = looped or proc
             elif best is None or _integral_count(proc) > _integral_count(best):
                 best = proc
-        if best is not None:
-            return best, looped
-    return None, looped
+    return best, looped
 
 
 def _integral_count(proc: _Procedure) -> int:
