@@ -79,13 +79,18 @@ def test_yaw_control_stabilises_the_linear_oversteering_car():
     assert closed.eigenvalues().real.max() < 0
 
 
-def test_yaw_control_keeps_the_nonlinear_car_from_spinning():
+def test_yaw_control_gives_the_nonlinear_car_a_steady_turn_at_the_limit():
     car = single_track("magic")
     over = {**rearward_cg(car, car.defaults["b"] - car.defaults["a"]), "u": 20.0}
     st = step_steer(np.radians(3.0), 0.5, 0.1)        # ISO 7401-style step, 0.1 s ramp
     open_loop = drive(car, lambda t, *_: float(st(t)), 8.0, **over)
     controller = yaw_rate_controller(car, 0.3, u=20.0)
     closed = drive(car, lambda t, *_: float(st(t)), 8.0, controller=controller, **over)
-    assert np.degrees(np.abs(open_loop["beta"]).max()) > 10.0   # the open loop spins
+    late = open_loop.path.t > 4.0
+    # open loop: no steady turn (the one it would need is unstable); the sideslip swings
+    assert np.degrees(np.abs(open_loop["beta"]).max()) > 10.0
+    assert np.degrees(np.std(open_loop["beta"][late])) > 1.0
+    # closed loop: a steady turn below the 0.81 g where the steady turns turn unstable
     assert np.degrees(np.abs(closed["beta"]).max()) < 3.0
+    assert np.degrees(np.std(closed["beta"][late])) < 0.05
     assert np.abs(closed["a_y"]).max() < 0.81 * 9.81
