@@ -22,11 +22,13 @@ parts:
       - file: book/half-car
       - file: book/full-car
       - file: book/random-roads
+      - file: book/active-suspension
       - file: book/which-parts-matter
   - caption: Handling
     numbered: true
     chapters:
       - file: book/handling
+      - file: book/handling-control
   - caption: Appendix
     chapters:
       - file: book/errata
