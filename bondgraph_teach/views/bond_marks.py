@@ -25,7 +25,6 @@ from .geometry import (
 )
 from .labels import measure
 
-"""Free border around the labels (em)."""
 LABEL_PAD = 0.3
 """Gap between a label and the end of its bonds (em)."""
 BARB = 0.85

@@ -39,7 +39,6 @@ def static_mode(static: bool | None = None) -> bool:
     return os.environ.get(STATIC_ENV, "").strip().lower() in {"1", "true", "yes", "on"}
 
 
-
 def figure_png(fig: Any, dpi: float = 100) -> bytes:
     """Render a matplotlib figure to PNG bytes (same pixel size every time: no tight bbox).
 

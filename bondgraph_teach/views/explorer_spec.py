@@ -85,7 +85,6 @@ def show(spec: ExplorerSpec, **kwargs: Any):
     return explore(spec.setup, spec.update, spec.params, **options)
 
 
-
 def ride_model(name: str) -> VehicleModel:
     """A fresh copy of the ride model ``name`` (default parameters; the equations are
     derived once per process): :func:`bondgraph_teach.vehicles.analysis.ride_model`."""

@@ -171,7 +171,6 @@ def _flat_index(indices: Sequence[int], counts: Sequence[int]) -> int:
     return flat
 
 
-
 def explore(
     setup: Callable[[], tuple[Any, Any]],
     update: Callable[..., Any],

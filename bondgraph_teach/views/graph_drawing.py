@@ -22,6 +22,7 @@ MAX_FONT, MIN_FONT = 11.0, 6.5
 PAGE_WIDTH, PAGE_HEIGHT = 9.5, 9.0
 """Largest automatic figure (inches): a book page's text width."""
 MARGIN = 1.2
+"""Free border around the labels (em)."""
 
 
 def draw(
@@ -111,7 +112,6 @@ def _layout_of(graph: BondGraph, texts: Mapping[str, str], layout: Any) -> Layou
         pos = scale_positions({e: tuple(layout[e]) for e in graph.elements}, sizes, graph)
         return Layout(pos, sizes, "given")
     return compute_layout(graph, sizes, layout)
-
 
 
 def _canvas(lay: Layout, ax: Any, figsize: Any, fontsize: float | None, title: str | None,

@@ -23,7 +23,6 @@ _GREEK = set("alpha beta gamma delta epsilon zeta eta theta iota kappa lambda mu
              "Phi Psi Omega".split())
 
 
-
 def symbol_math(name: str) -> str:
     """Mathtext for a symbol name: ``k_s`` -> ``k_{s}``, ``m_body`` -> upright subscript.
 

@@ -38,7 +38,6 @@ def marks_of(result: Any) -> tuple[dict[str, str], list[tuple[str, str]]]:
     return marks, items
 
 
-
 def draw_loops(d: Drawing, result: Any, ends: Mapping[str, tuple[Point, Point]]) -> None:
     """A wide translucent band under the bonds and labels of each causal loop."""
     for loop in result.causal_loops:

@@ -268,7 +268,6 @@ def value_labels(p: Param, values: Sequence) -> list[str]:
     return labels
 
 
-
 def nice_step(span: float) -> float:
     """A round slider step of about a hundredth of ``span`` (1, 2 or 5 times a power of 10)."""
     raw = span / 100

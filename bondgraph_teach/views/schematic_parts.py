@@ -178,7 +178,6 @@ def levels(corner: Corner) -> dict[str, float]:
             "body_bottom": wheel_top + SUSP_HEIGHT}
 
 
-
 def rectangle(xc: float, y0: float, width: float, height: float) -> np.ndarray:
     return np.array([(xc - width / 2, y0), (xc + width / 2, y0), (xc + width / 2, y0 + height),
                      (xc - width / 2, y0 + height)])
