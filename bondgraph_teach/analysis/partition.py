@@ -216,7 +216,7 @@ class Partition:
 
     @property
     def speedup(self) -> float:
-        """Time of the full run over the sum of the subsystems' runs (best of three each)."""
+        """Time of the full run over the sum of the subsystems' runs (best of ``repeats``)."""
         return self.full_seconds / self.partitioned_seconds
 
     def output(self, name: str) -> np.ndarray:
@@ -257,7 +257,7 @@ class Partition:
 
 def partition(subject: Any, scenario: Scenario | None = None, threshold: float = 0.01, *,
               result: ActivityResult | None = None, simulate: bool = True,
-              solver: str = "auto") -> Partition:
+              solver: str = "auto", repeats: int = 3) -> Partition:
     """Partition ``subject`` (a model or a bond graph) at junction-share ``threshold``.
 
     With ``simulate``, the subsystems run in their order (each fed the signals of those
@@ -287,7 +287,7 @@ def partition(subject: Any, scenario: Scenario | None = None, threshold: float =
     order = _order(subsystems)
     part = Partition(result, threshold, links, cut, subsystems, order, idle=idle)
     if simulate and part.splits:
-        _simulate(part, subject, scenario, solver)
+        _simulate(part, subject, scenario, solver, max(1, repeats))
     return part
 
 
@@ -342,8 +342,9 @@ def _best_of(runs: int, fn):
     return out, best
 
 
-def _simulate(part: Partition, subject: Any, scenario: Scenario, solver: str) -> None:
-    full, part.full_seconds = _best_of(3, lambda: run(subject, scenario, solver=solver))
+def _simulate(part: Partition, subject: Any, scenario: Scenario, solver: str,
+              repeats: int) -> None:
+    full, part.full_seconds = _best_of(repeats, lambda: run(subject, scenario, solver=solver))
     signals: dict[str, np.ndarray] = {}
     total = 0.0
     for name in part.order or []:
@@ -354,7 +355,7 @@ def _simulate(part: Partition, subject: Any, scenario: Scenario, solver: str) ->
         states = {s.name for s in sub.equations().states}
         x0 = {k: v for k, v in (scenario.x0 or {}).items() if k in states} or None
         local = dataclasses.replace(scenario, inputs=inputs, x0=x0, name=name)
-        traj, seconds = _best_of(3, lambda local=local, sub=sub: run(sub, local,
+        traj, seconds = _best_of(repeats, lambda local=local, sub=sub: run(sub, local,
                                                                        solver=solver))
         total += seconds
         part.trajectories[name] = traj
