@@ -194,6 +194,8 @@ ERRORS = [
     ("label", lambda d: element(d, "body").update(label=5),
      "element body: label must be a string"),
     ("pos", lambda d: element(d, "body").update(pos=[1]), r"element body: pos must be \[x, y\]"),
+    ("pos too large", lambda d: element(d, "body").update(pos=[10**400, 0]),
+     r"element body: pos must be \[x, y\] with two finite numbers"),
     ("graph id", lambda d: d.update(id="quarter car"), "the document's id 'quarter car' is not"),
 ]
 

@@ -389,9 +389,13 @@ class BondGraph:
 def _position(pos: Any, where: str) -> tuple[float, float]:
     """``[x, y]`` as two finite floats (``bool`` and text refused)."""
     if (isinstance(pos, (list, tuple)) and len(pos) == 2
-            and all(isinstance(v, numbers.Real) and not isinstance(v, bool) for v in pos)
-            and all(math.isfinite(v) for v in pos)):
-        return (float(pos[0]), float(pos[1]))
+            and all(isinstance(v, numbers.Real) and not isinstance(v, bool) for v in pos)):
+        try:
+            x, y = float(pos[0]), float(pos[1])
+        except OverflowError:  # an integer beyond any float
+            x = y = math.inf
+        if math.isfinite(x) and math.isfinite(y):
+            return (x, y)
     raise GraphError(f"{where}: pos must be [x, y] with two finite numbers, not {shown(pos)}")
 
 
