@@ -61,7 +61,11 @@ def _parallel(systems: list[tuple]) -> tuple:
 
 @lru_cache(maxsize=32)
 def _unit_pade(order: int) -> tuple:
-    return roads.pade_delay(1.0, order)
+    """roads.pade_delay(1, order), read-only: the cached arrays are shared by every call."""
+    matrices = tuple(np.array(M, dtype=float) for M in roads.pade_delay(1.0, order))
+    for M in matrices:
+        M.flags.writeable = False
+    return matrices
 
 
 def _pade(tau: float, order: int) -> tuple:
