@@ -274,12 +274,22 @@ def test_parameter_errors_name_the_parameter():
 
 
 def test_fresh_graph_is_valid_and_round_trips_when_linear():
+    """A file makes every symbol of a source an input, so saving refuses the declared input
+    delta (u is a parameter); saved without it and declared again, the equations are equal."""
+    from bondgraph_teach.core.errors import FormatError
     from bondgraph_teach.core.graph import BondGraph
 
     g = single_track_graph()
     g.validate()
+    with pytest.raises(FormatError, match=r"declares its inputs \(delta\)"):
+        g.to_dict()
+    g.input_names = None
     again = BondGraph.from_dict(g.to_dict())
+    again.declare_inputs("delta")
     assert sorted(again.elements) == sorted(g.elements)
+    found, expected = again.state_equations(), single_track_graph().state_equations()
+    assert [s.name for s in found.inputs] == ["delta"]
+    assert sp.simplify(found.rhs - expected.rhs) == sp.zeros(*expected.rhs.shape)
 
 
 def test_force_driven_graph_is_the_three_degree_of_freedom_newton_model():
