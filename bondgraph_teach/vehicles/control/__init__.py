@@ -12,6 +12,7 @@ from .closed_loop import (
     passive,
     road_inputs,
 )
+from .hinf import have_slycot, synthesise
 from .lqr import LQRProblem, lqr, lqr_gain, lqr_problem
 from .skyhook import (
     SemiActiveRide,
@@ -23,7 +24,7 @@ from .skyhook import (
 )
 from .tradeoff import SUMMARY, Carpet, carpet, ride_summary
 
-__all__ = ["SUMMARY", "Carpet", "carpet", "ride_summary"]
+__all__ = ["SUMMARY", "Carpet", "carpet", "have_slycot", "ride_summary", "synthesise"]
 __all__ += ["ClosedLoopVehicle", "LQRProblem", "SemiActiveRide", "actuators", "close_loop",
            "closed_loop", "groundhook", "hybrid", "lqr", "lqr_gain", "lqr_problem",
            "mean_actuator_power", "output_gain", "passive", "road_inputs",
