@@ -87,8 +87,8 @@ def half_newton(p, side=lambda name, s: name):
     springs = [
         (p[side("ks", "l")], p[side("cs", "l")], [1, t / 2, -1, 0], [0, 0]),
         (p[side("ks", "r")], p[side("cs", "r")], [1, -t / 2, 0, -1], [0, 0]),
-        (p[side("kt", "l")], 0.0, [0, 0, 1, 0], [1, 0]),
-        (p[side("kt", "r")], 0.0, [0, 0, 0, 1], [0, 1]),
+        (p[side("kt", "l")], p[side("ct", "l")], [0, 0, 1, 0], [1, 0]),
+        (p[side("kt", "r")], p[side("ct", "r")], [0, 0, 0, 1], [0, 1]),
         # anti-roll bar: torque karb * (body roll - axle roll), axle roll (z_ul - z_ur)/t
         (p.get("karb", 0.0), 0.0, [0, 1, -1 / t, 1 / t], [0, 0]),
     ]
