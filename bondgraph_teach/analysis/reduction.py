@@ -156,9 +156,13 @@ def reduced_model(subject: Any, removed: list[str],
     if dataclasses.is_dataclass(subject):
         inputs = tuple(subject.inputs) + tuple(zero_input(e) for e in grounded) \
             if subject.inputs else ()
-        return dataclasses.replace(subject, name=subject.name + "_reduced", graph=g,
-                                   outputs=outputs, inputs=inputs, _equations=None,
-                                   _linear_cache={})
+        changes = {"name": subject.name + "_reduced", "graph": g, "outputs": outputs,
+                   "inputs": inputs}
+        for f in dataclasses.fields(subject):  # fresh caches, whatever the model keeps
+            if f.name.startswith("_") and f.init:
+                changes[f.name] = type(getattr(subject, f.name))() \
+                    if getattr(subject, f.name) is not None else None
+        return dataclasses.replace(subject, **changes)
     raise ParameterError(f"cannot reduce {subject!r}: give a bond graph or a VehicleModel")
 
 
