@@ -10,8 +10,8 @@ from bondgraph_teach.inputs import roads
 from bondgraph_teach.vehicles import quarter_car_2dof
 from bondgraph_teach.vehicles.control import closed_loop, have_slycot, lqr, synthesise
 
-pytestmark = pytest.mark.skipif(not have_slycot(), reason="slycot not installed "
-                                "(pip install slycot) : H2/H-infinity synthesis needs it")
+pytestmark = pytest.mark.skipif(not have_slycot(), reason="slycot not installed: H2/H-infinity "
+                                "synthesis needs it (pip install slycot)")
 WEIGHTS = {"a_body": 1.0, "susp": 1e3, "tyre": 1e4}
 OUTPUTS = ["a_body", "susp", "tyre"]
 
