@@ -53,7 +53,8 @@ odd_values = st.sampled_from([
     [], {}, [0], [1, 2, 3], "", " ", "0", "1/0", "x" * 5000, "(" * 5000, 10**400, -1, 1e308,
     float("nan"), float("inf"), True, None, [[[[[[[]]]]]]], "é", "\x00", "\ud800", (1, 2),
 ])
-values = json_values | odd_values | st.sampled_from(HOSTILE) | st.text()
+# deep copies: a mutation must never change the shared lists of odd_values
+values = (json_values | odd_values | st.sampled_from(HOSTILE) | st.text()).map(copy.deepcopy)
 
 
 def _places(doc: Any) -> list[tuple[Any, Any]]:
