@@ -30,14 +30,32 @@ __all__ = ["check_expression", "check_state_equations", "diagnose", "is_zero"]
 
 
 def is_zero(expr: sp.Expr) -> bool:
-    """True when ``expr`` simplifies to zero."""
+    """True when ``expr`` simplifies to zero.
+
+    A difference that is not zero at one exact point is not zero: that is decided at once,
+    and ``sympy.simplify`` (seconds on a wrong answer) runs only for the others.
+    """
     try:
         expr = sp.expand(expr)
         if expr == 0:
             return True
+        if _nonzero_at_a_point(expr):
+            return False
         return sp.simplify(expr) == 0
     except Exception:  # pragma: no cover - SymPy gave up
         return False
+
+
+def _nonzero_at_a_point(expr: sp.Expr) -> bool:
+    point = {s: sp.Rational(2 * i + 3, 7 + i) for i, s in
+             enumerate(sorted(expr.free_symbols, key=lambda s: s.name))}
+    value = expr.xreplace(point)
+    if value.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+        return False  # undefined there: no verdict
+    if isinstance(value, sp.Rational):
+        return value != 0
+    number = complex(value.evalf(30))
+    return abs(number) > 1e-20
 
 
 def is_short(expr: sp.Expr) -> bool:
@@ -77,7 +95,7 @@ def diagnose(answer: sp.Expr, expected: sp.Expr, variables: list[sp.Symbol],
     if not answer.free_symbols and expected.free_symbols - set(variables):
         names = ", ".join(sorted(s.name for s in expected.free_symbols))
         return f"it is a number, but this {what} depends on {names}"
-    ratio = sp.simplify(answer / expected)
+    ratio = sp.cancel(answer / expected)
     if ratio.is_number:
         return f"it is {sp.sstr(ratio)} times the right {what}: check the factors"
     a = linear_coefficients(answer, variables) if variables else None
@@ -100,7 +118,7 @@ def diagnose(answer: sp.Expr, expected: sp.Expr, variables: list[sp.Symbol],
         elif is_zero(ca + cv):
             problems.append(f"{term} has the wrong sign")
         else:
-            r = sp.simplify(ca / cv)
+            r = sp.cancel(ca / cv)
             if is_short(r) and not r.free_symbols & set(variables):
                 problems.append(f"{term} is {sp.sstr(r)} times what it should be")
             else:
