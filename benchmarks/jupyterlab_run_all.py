@@ -43,11 +43,15 @@ def main() -> None:
     with lab.jupyterlab(paths) as (url, _), sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=lab.CHROMIUM,
                                      args=["--no-sandbox", "--disable-gpu"])
-        page = browser.new_page(viewport={"width": 1400, "height": 900})
+        page = lab.new_page(browser)
         for path in paths:
             load = os.getloadavg()[0]
-            lab.open_notebook(page, url.format(name=path.name))
-            state = lab.run_all(page)
+            try:
+                lab.open_notebook(page, url.format(name=path.name))
+                state = lab.run_all(page)
+            except TimeoutError as err:   # a dead kernel or a machine under heavy load
+                print(f"{path.stem:18s} not measured: {err}", flush=True)
+                continue
             times = lab.cell_times(page)
             slow = [(i, t) for i, t in times if t > SLOW_CELL_S]
             rows.append((path.stem, state["seconds"], sum(t for _, t in times if t > 0),

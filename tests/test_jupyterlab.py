@@ -51,16 +51,17 @@ def page(server: str) -> Iterator[object]:
     with sync_api.sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=lab.CHROMIUM,
                                      args=["--no-sandbox", "--disable-gpu"])
-        yield browser.new_page(viewport={"width": 1400, "height": 900})
+        yield lab.new_page(browser)
         browser.close()
 
 
 def notebook_text(page) -> str:
-    return page.inner_text(".jp-Notebook")
+    return page.inner_text(lab.current_notebook(page))
 
 
 def shown_images(page) -> int:
-    return page.evaluate("""() => [...document.querySelectorAll('.jp-Notebook .jp-OutputArea img')]
+    return page.evaluate(f"""() => [...document.querySelectorAll(
+        '{lab.current_notebook(page)} .jp-OutputArea img')]
         .filter(i => i.complete && i.naturalWidth > 0 && i.getBoundingClientRect().width > 0)
         .length""")
 
@@ -78,7 +79,8 @@ def test_chapter_reads_runs_and_reopens(server: str, page, chapter: str) -> None
     raw = [m.group(0) for m in RAW_MYST.finditer(text)]
     assert not raw, f"raw MyST in the page: {raw[:5]}"
     assert "model not found" not in text
-    solutions = page.evaluate("""() => [...document.querySelectorAll('.jp-Notebook details')]
+    solutions = page.evaluate(f"""() => [...document.querySelectorAll(
+        '{lab.current_notebook(page)} details')]
         .filter(d => /Solution/.test(d.querySelector('summary')?.textContent || ''))
         .map(d => d.open)""")
     assert solutions and not any(solutions), solutions
@@ -88,7 +90,7 @@ def test_chapter_reads_runs_and_reopens(server: str, page, chapter: str) -> None
     lab.save_and_close(page)
     lab.open_notebook(page, url)
     page.wait_for_timeout(2000)
-    first_figure = page.locator(".jp-Notebook .jp-OutputArea img").first
+    first_figure = page.locator(f"{lab.current_notebook(page)} .jp-OutputArea img").first
     first_figure.scroll_into_view_if_needed()
     page.screenshot(path=str(SHOTS / f"{chapter}-reopened.png"))
     assert "model not found" not in notebook_text(page)

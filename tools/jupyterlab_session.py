@@ -16,6 +16,7 @@ import json
 import os
 import secrets
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -89,6 +90,7 @@ def jupyterlab(notebooks: list[Path]) -> Iterator[tuple[str, Path]]:
     log = open(work / "server.log", "w")
     server = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT,
                               start_new_session=True)
+    previous = signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # so finally runs
     base = f"http://127.0.0.1:{port}"
     try:
         deadline = time.time() + 60
@@ -104,6 +106,7 @@ def jupyterlab(notebooks: list[Path]) -> Iterator[tuple[str, Path]]:
                 time.sleep(0.5)
         yield f"{base}/lab/tree/{{name}}?token={token}", served
     finally:
+        signal.signal(signal.SIGTERM, previous)
         server.terminate()
         try:
             server.wait(timeout=20)
@@ -111,6 +114,21 @@ def jupyterlab(notebooks: list[Path]) -> Iterator[tuple[str, Path]]:
             server.kill()
         log.close()
         shutil.rmtree(work, ignore_errors=True)
+
+
+def new_page(browser):
+    """A page of 1400 x 900 that leaves a notebook without asking: the browser's "leave
+    this page?" dialog (a reopened notebook counts as changed) is accepted, where Playwright
+    would dismiss it and so stay on the old notebook."""
+    page = browser.new_page(viewport={"width": 1400, "height": 900})
+    page.on("dialog", lambda dialog: dialog.accept())
+    return page
+
+
+def current_notebook(page) -> str:
+    """A CSS selector of the notebook in the current tab (other tabs stay in the page, and
+    their cells are not rendered while hidden)."""
+    return "#" + page.evaluate("() => window.jupyterapp.shell.currentWidget.id") + " .jp-Notebook"
 
 
 def wait_for(page, predicate: str, timeout_s: float, what: str) -> None:
@@ -125,7 +143,9 @@ def wait_for(page, predicate: str, timeout_s: float, what: str) -> None:
 def open_notebook(page, url: str, timeout_s: float = 90) -> None:
     """Open a notebook page and wait for its kernel to be idle."""
     page.goto(url)
-    wait_for(page, "() => !!window.jupyterapp && !!window.jupyterapp.shell.currentWidget",
+    name = url.split("/lab/tree/")[1].split("?")[0]
+    wait_for(page, "() => !!window.jupyterapp && !!window.jupyterapp.shell.currentWidget"
+             f" && window.jupyterapp.shell.currentWidget.context?.path === {name!r}",
              timeout_s, "the notebook to open")
     wait_for(page, f"() => {{ const s = ({JS_STATE})(); return s && s.kernel === 'idle'; }}",
              timeout_s, "an idle kernel")
