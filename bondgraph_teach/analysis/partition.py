@@ -34,11 +34,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import sympy as sp
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from ..core.elements import parse_expr
+from ..core import parse_expr
 from ..core.errors import ParameterError
 from ..core.graph import BondGraph
 from ..equations import state_equations
@@ -180,7 +179,7 @@ def _expressible(spec: Any, sub: BondGraph) -> Any:
     """The output ``spec`` if every symbol it uses belongs to ``sub``, else None."""
     if isinstance(spec, tuple):
         return spec if spec[1] in sub.elements or spec[1] in sub.bonds else None
-    expr = parse_expr(spec, "output") if isinstance(spec, str) else sp.sympify(spec)
+    expr = parse_expr(spec, "output")  # text or SymPy: the one reader takes both
     known = {s.name for s in sub.state_symbols()} | {s.name for s in sub.parameters()}
     known |= {s.name for s in sub.inputs()} | {"d" + s.name for s in sub.state_symbols()}
     return expr if {s.name for s in expr.free_symbols} <= known else None

@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ..core.elements import parse_expr, symbol
+from ..core import parse_expr, symbol
 from ..core.errors import ParameterError
 from ..core.graph import BondGraph
 from ..equations import rate_symbol
@@ -131,7 +131,7 @@ def reduced_outputs(outputs: dict, graph: BondGraph, removed: list[str]) -> dict
             if spec[1] not in removed and spec[1] not in gone_bonds:
                 kept[name] = spec
             continue
-        expr = parse_expr(spec, f"output {name}") if isinstance(spec, str) else sp.sympify(spec)
+        expr = parse_expr(spec, f"output {name}")  # text or SymPy: the one reader
         expr = expr.xreplace({symbol(k.name): v for k, v in zero.items()})  # states first:
         kept[name] = expr.xreplace(gone_params)  # p_phi/Ix -> 0, not 0/0
     return kept
