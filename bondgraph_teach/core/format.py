@@ -24,6 +24,7 @@ from .elements import ELEMENT_TYPES, STORAGE, TWO_PORTS, article
 from .errors import FormatError, GraphError
 from .expressions import expression_text, is_name, shown
 from .graph import BondGraph
+from .pipeline import provide
 
 FORMAT = "bg-neutral-1"
 MAX_FILE_BYTES = 10 * 2**20  # 10 MB; a bond graph of a full car is about 5 kB
@@ -341,5 +342,8 @@ def _sync_folder(folder: Path) -> None:
     finally:
         os.close(fd)
 
+
+provide("document_of", document_of)  # BondGraph.to_dict (graph.py cannot import this module)
+provide("graph_of", graph_of)  # BondGraph.from_dict
 
 __all__ = ["FORMAT", "MAX_FILE_BYTES", "document_of", "graph_of", "load", "save"]

@@ -337,19 +337,15 @@ class BondGraph:
         """Draw the graph; see :func:`bondgraph_teach.views.draw.draw`."""
         return stage("draw")(self, *args, **kwargs)
 
-    # -- file format (see :mod:`.format`) ---------------------------------------------
+    # -- file format (see :mod:`.format`, which registers these with :mod:`.pipeline`) ----
     def to_dict(self) -> dict[str, Any]:
         """The graph as a ``bg-neutral-1`` document (raises for what the format cannot say)."""
-        from .format import document_of
-
-        return document_of(self)
+        return stage("document_of")(self)
 
     @classmethod
     def from_dict(cls, doc: dict[str, Any]) -> BondGraph:
         """Read a ``bg-neutral-1`` document, reporting the first problem found."""
-        from .format import graph_of
-
-        return graph_of(doc)
+        return stage("graph_of")(doc)
 
     def _connect_ports(self, source: str, target: str, bid: str, ports: dict) -> None:
         if not is_name(bid):
