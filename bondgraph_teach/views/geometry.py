@@ -14,7 +14,7 @@ True
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 Point = tuple[float, float]
 
@@ -32,17 +32,11 @@ class Box:
     y: float
     w: float
     h: float
-    left: float = field(init=False, repr=False, compare=False)
-    right: float = field(init=False, repr=False, compare=False)
-    bottom: float = field(init=False, repr=False, compare=False)
-    top: float = field(init=False, repr=False, compare=False)
-
-    def __post_init__(self) -> None:
-        # stored once: the layout's collision loops read edges far more often than boxes are made
-        edges = {"left": self.x - self.w / 2, "right": self.x + self.w / 2,
-                 "bottom": self.y - self.h / 2, "top": self.y + self.h / 2}
-        for name, value in edges.items():
-            object.__setattr__(self, name, value)
+    # edges as properties (cheaper than storing them: boxes are made in the layout's inner loops)
+    left = property(lambda self: self.x - self.w / 2)
+    right = property(lambda self: self.x + self.w / 2)
+    bottom = property(lambda self: self.y - self.h / 2)
+    top = property(lambda self: self.y + self.h / 2)
 
     def padded(self, pad: float) -> Box:
         """The same box grown by ``pad`` on every side."""

@@ -46,6 +46,9 @@ class JunctionStructure:
 
     def _components(self) -> list[list[str]]:
         """Connected components, each in the graph's element order, ordered by first element."""
+        # scipy.sparse.csgraph rather than a hand-written search. Measured on 12-50 elements:
+        # 0.3-0.4 ms a call against 0.003-0.04 ms by hand, which is at most 1 ms of a layout
+        # taking 3 ms (quarter car) to 2 s (full car); the layouts came out identical.
         ids = list(self.g.elements)
         if not ids:
             return []

@@ -67,6 +67,8 @@ class StressLayout:
         lengths = np.zeros((n, n))  # dense csgraph input: 0 = no bond
         for a, b in self.edges:
             lengths[index[a], index[b]] = lengths[index[b], index[a]] = self.length(a, b)
+        # Floyd-Warshall by csgraph: 0.24 ms against 0.13 ms by numpy by hand on the full car's
+        # 27 nodes, once per stress layout of about 2 s; the same distances to the last bit.
         return shortest_path(lengths, method="FW", directed=False)
 
     def _crossings(self, pos: Mapping[str, Point]) -> list:

@@ -56,6 +56,8 @@ class TreePlanner(JunctionStructure):
     def _diameter_ends(self, nodes: list[str]) -> list[str]:
         """Two ends of a longest path: the node farthest from the first, and the node
         farthest from that one (breadth-first distances, ties to the earlier node)."""
+        # csgraph's unweighted shortest_path is the breadth-first search: 0.3-0.6 ms a call
+        # against 0.003-0.014 ms by hand on 6-27 nodes, twice per tree (see JunctionStructure).
         matrix = self.adjacency(nodes)
 
         def farthest(start: int) -> int:
