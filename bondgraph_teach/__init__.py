@@ -13,7 +13,7 @@ The data flow one way, one layer (a sub-package) a stage::
 """
 
 from . import analysis, causality, equations, inputs, teaching, vehicles, views
-from .analysis import LinearModel, simulate
+from .analysis import LinearModel, activity, partition, simulate
 from .causality import CausalityResult, assign_causality
 from .core import (
     Bond,
@@ -41,9 +41,11 @@ __version__ = "0.1.0"
 __all__ = [
     "Bond", "BondGraph", "BondGraphError", "CausalityConflict", "CausalityResult",
     "DerivationError", "Element", "FormatError", "GraphError", "LinearModel",
-    "NonlinearModelError", "ParameterError", "StateEquations", "analysis", "assign_causality",
+    "NonlinearModelError", "ParameterError", "StateEquations", "activity", "analysis",
+    "assign_causality",
     "causality", "causality_stepper", "draw", "draw_steps", "equations", "examples",
-    "exercises", "explore", "inputs", "load", "parse_expr", "roads", "save", "simulate",
+    "exercises", "explore", "inputs", "load", "parse_expr", "partition", "roads", "save",
+    "simulate",
     "state_equations", "symbol", "teaching", "tyres", "vehicles", "views", "widgets",
 ]
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import signal
 
 from ..core.errors import ParameterError
 from ..core.values import as_number
@@ -72,6 +71,9 @@ def pade_delay(tau: float, order: int) -> StateSpace:
         raise ParameterError(f"order must be a positive integer, got {order!r}")
     if tau == 0.0:
         return np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
+    # imported here: scipy.signal is a third of `import bondgraph_teach` (0.4 of 1.3 s)
+    from scipy import signal
+
     _, bessel_poles, _ = signal.bessel(int(order), 1.0, analog=True, norm="delay", output="zpk")
     with np.errstate(over="ignore"):
         poles = 2.0 * bessel_poles / tau

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import interpolate, signal
+from scipy import interpolate
 
 from ..core.errors import ParameterError
 from ..core.values import as_finite_array, as_number
@@ -341,4 +341,7 @@ def estimate_psd(x_or_t: np.ndarray, z: np.ndarray, nperseg: int | None = None,
         raise ParameterError("x_or_t must be uniformly spaced and increasing")
     if nperseg is None:
         nperseg = 2 ** int(math.log2(max(z.size // 8, 16)))
+    # imported here: scipy.signal is a third of `import bondgraph_teach` (0.4 of 1.3 s)
+    from scipy import signal
+
     return signal.welch(z, fs=1.0 / spacing, window=window, nperseg=nperseg, detrend="constant")

@@ -19,7 +19,6 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy import signal
 
 from ..analysis import LinearModel
 from ..core.errors import ParameterError
@@ -79,6 +78,9 @@ def weighting_filter(name: str) -> LinearModel:
     A = np.zeros((0, 0))
     B, C, D = np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
     for num, den in _sections(name):
+        # imported here: scipy.signal is a third of `import bondgraph_teach` (0.4 of 1.3 s)
+        from scipy import signal
+
         a, b, c, d = signal.tf2ss(num, den)
         n, k = A.shape[0], a.shape[0]
         A = np.block([[A, np.zeros((n, k))], [b @ C, a]])
