@@ -127,12 +127,10 @@ def test_frequency_response_in_hz_equals_python_control_in_rad_per_s():
                                np.ravel(mag), rtol=1e-10)
 
 
-# The equations layer and the vehicle models read parameter values themselves today; these
-# pass once they call bondgraph_teach.core.values (named in the analysis helper's report).
-_NOT_YET = "needs equations/result.py and vehicles/model.py to validate through core.values"
+# The equations layer and the vehicle models validate parameter values through
+# bondgraph_teach.core.values, as the analysis does.
 
 
-@pytest.mark.xfail(reason=_NOT_YET, strict=False)
 @pytest.mark.parametrize("value", [float("inf"), "300", True])
 def test_the_equations_refuse_a_parameter_that_is_not_a_finite_number(value):
     eq = quarter_car_2dof().equations()
@@ -141,8 +139,7 @@ def test_the_equations_refuse_a_parameter_that_is_not_a_finite_number(value):
         eq.linear({**values, "ms": value})
 
 
-@pytest.mark.xfail(reason=_NOT_YET, strict=False)
-@pytest.mark.parametrize("value", [1e-320, "300", True])
+@pytest.mark.parametrize("value", [1e-320, "300", True, -300.0])
 def test_the_vehicle_model_refuses_subnormal_text_and_boolean_masses(value):
     with pytest.raises(ParameterError, match="ms"):
         quarter_car_2dof().linear(ms=value)

@@ -374,7 +374,8 @@ def test_linear_model_with_numbers():
     np.testing.assert_allclose(model.C, [[0.5, 0.0]])
     with pytest.raises(bgt.ParameterError, match="missing value for parameter"):
         eq.linear({"m": 1.0})
-    with pytest.raises(bgt.ParameterError, match="unknown parameter 'mass'"):
+    unknown = r"unknown parameter\(s\) mass \(parameters: c, k, m\)"
+    with pytest.raises(bgt.ParameterError, match=unknown):
         eq.linear({"m": 1.0, "k": 1.0, "c": 1.0, "mass": 3.0})
 
 

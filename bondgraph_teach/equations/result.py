@@ -24,6 +24,7 @@ from sympy.solvers.solveset import NonlinearError
 
 from ..core import GraphError, NonlinearModelError, ParameterError, parse_expr
 from ..core.pipeline import stage
+from ..core.values import parameter_values
 from . import readings
 from .derived import DerivedEquations
 from .energy import EnergyBalance, energy_balance
@@ -117,10 +118,12 @@ class StateEquations(DerivedEquations):
         >>> [round(float(abs(lam)), 6) for lam in np.linalg.eigvals(model.A)]  # rad/s
         [2.0, 2.0]
         """
-        values = _parameter_values(self.parameters, {**(params or {}), **more})
+        values = parameter_values(self.parameters, {**(params or {}), **more}, "linear")
         fn = self._remember("numeric", lambda: sp.lambdify(
             self.parameters, [self.A, self.B, self.C, self.D], modules="numpy"))
-        A, B, C, D = (np.atleast_2d(np.asarray(m, dtype=float)) for m in fn(*values))
+        with np.errstate(all="ignore"):  # a value whose square underflows: LinearModel refuses
+            matrices = fn(*(np.float64(v) for v in values))
+        A, B, C, D = (np.atleast_2d(np.asarray(m, dtype=float)) for m in matrices)
         n, m, p = len(self.states), len(self.inputs), len(self.outputs)
         return stage("linear_model")(
             A.reshape(n, n), B.reshape(n, m), C.reshape(p, n) if p else None,
@@ -211,21 +214,3 @@ def _coefficient_matrix(rows: list[LinComb], syms: list[sp.Symbol]) -> sp.Matrix
     return M
 
 
-def _parameter_values(parameters: list[sp.Symbol], given: dict) -> list[float]:
-    """The numbers of ``parameters`` (in order) from ``{name or symbol: number}``."""
-    names = {p.name: p for p in parameters}
-    values = {}
-    for key, value in given.items():
-        name = key.name if isinstance(key, sp.Symbol) else str(key)
-        if name not in names:
-            raise ParameterError(
-                f"unknown parameter {name!r}; the model's parameters are {', '.join(names)}"
-            )
-        try:
-            values[name] = float(value)
-        except (TypeError, ValueError):
-            raise ParameterError(f"parameter {name}: {value!r} is not a number") from None
-    missing = [n for n in names if n not in values]
-    if missing:
-        raise ParameterError(f"missing value for parameter(s) {', '.join(missing)}")
-    return [values[n] for n in names]

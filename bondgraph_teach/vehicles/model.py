@@ -15,7 +15,6 @@ numbers, which is what sliders call.
 from __future__ import annotations
 
 import copy
-import math
 from collections import OrderedDict
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field, replace
@@ -23,6 +22,7 @@ from typing import Any
 
 from ..core.errors import ParameterError
 from ..core.graph import BondGraph
+from ..core.values import as_number
 
 
 @dataclass
@@ -107,20 +107,9 @@ class VehicleModel:
                 )
             values[name] = value
         for name, value in values.items():
-            try:
-                x = float(value)
-            except (TypeError, ValueError):
-                raise ParameterError(f"{self.name}: parameter {name} = {value!r} is not a number") \
-                    from None
-            if not math.isfinite(x):
-                raise ParameterError(f"{self.name}: parameter {name} = {value!r} is not finite")
-            if name in self.positive and x <= 0:
-                raise ParameterError(f"{self.name}: parameter {name} must be positive, got {x:g}"
-                                     + self._unit(name))
-            if name in self.nonnegative and x < 0:
-                raise ParameterError(f"{self.name}: parameter {name} must not be negative, "
-                                     f"got {x:g}" + self._unit(name))
-            values[name] = x
+            values[name] = as_number(value, name, positive=name in self.positive,
+                                     nonnegative=name in self.nonnegative, where=self.name,
+                                     unit=self._unit(name), label=f"parameter {name}")
         return values
 
     def _unit(self, name: str) -> str:
