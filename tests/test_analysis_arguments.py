@@ -6,7 +6,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from bondgraph_teach import roads
 from bondgraph_teach.analysis import LinearModel, Mode
 from bondgraph_teach.analysis.arguments import (
     as_keys,
@@ -110,7 +109,9 @@ def test_an_undamped_mode_the_output_sees_is_inf_at_its_frequency_only():
     assert H[1] == pytest.approx(1.0 / (4 * np.pi**2 - 16 * np.pi**2))
 
 
-def test_roads_positive_is_the_shared_validator():
-    assert roads._positive("n_min", 0.5, " cycles/m") == 0.5
+def test_the_road_filter_corner_is_validated_by_the_shared_validator():
+    from bondgraph_teach.vehicles import quarter_car_2dof
+    from bondgraph_teach.vehicles.ride_random import random_road_model
+
     with pytest.raises(ParameterError, match="n_min must be positive, got -1.0 cycles/m"):
-        roads._positive("n_min", -1, " cycles/m")
+        random_road_model(quarter_car_2dof(), 20.0, n_min=-1)

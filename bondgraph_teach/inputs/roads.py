@@ -21,9 +21,7 @@ Units: metres, seconds, hertz; spatial frequency ``n`` in cycles/m.
 
 from __future__ import annotations
 
-from ..analysis import cascade as _cascade  # noqa: F401  (vehicles.ride_random uses it)
 from ..analysis import pade_delay
-from ..core.values import as_number
 from .deterministic import RoadInput, bump, sine, step, swept_sine, wheelbase_delay
 from .iso8608 import (
     ISO8608_CLASSES,
@@ -59,6 +57,3 @@ __all__ = [
 ]
 
 
-def _positive(name: str, value: object, unit: str = "") -> float:
-    """Kept for ``vehicles.ride_random`` until it calls ``core.values.as_number`` itself."""
-    return as_number(value, name, positive=True, unit=unit)

@@ -18,19 +18,10 @@ joined to the bounce 1-junction directly and to the pitch and roll 1-junctions t
 from __future__ import annotations
 
 from ..core.graph import BondGraph
+from . import quarter_car as qc  # the corner pieces every ride model is made of
 from .half_car import add_anti_roll_bar
 from .model import VehicleModel
 from .pitch_plane import JAZAR_FULL_CAR, add_lever, add_rotation
-from .quarter_car import (
-    _model,
-    actuation,
-    add_body,
-    add_corner,
-    corner_info,
-    corner_outputs,
-    declare_actuated,
-    suffix,
-)
 
 #: corner -> (axle, side)
 CORNERS = {"fl": ("f", "l"), "fr": ("f", "r"), "rl": ("r", "l"), "rr": ("r", "r")}
@@ -78,15 +69,15 @@ def full_car_7dof(anti_roll_bars: bool = True, active: bool = False, semi_active
     modulated damper (``c_sa_fl`` ...).
 
     Outputs: ``a_body``, ``v_body``, ``a_pitch``, ``v_pitch``, ``a_roll``, ``v_roll`` and
-    per corner (suffix ``_fl`` ...) ``susp``, ``tyre``, ``Ft``, ``v_wheel``, ``a_wheel``,
+    per corner (qc.suffix ``_fl`` ...) ``susp``, ``tyre``, ``Ft``, ``v_wheel``, ``a_wheel``,
     ``v_body``, ``a_body`` (body point above the corner).
 
     >>> [round(float(f), 2) for f in full_car_7dof().linear().natural_frequencies()][:3]
     [0.84, 1.13, 1.48]
     """
-    actuator = actuation(active, semi_active)
+    actuator = qc.actuation(active, semi_active)
     g = BondGraph("full car, 7 DOF", id="full_car_7dof")
-    body = add_body(g, "ms", x=0.0, y=0.0, inertia_at=(-1.5, 0.0))
+    body = qc.add_body(g, "ms", x=0.0, y=0.0, inertia_at=(-1.5, 0.0))
     pitch = add_rotation(g, "pitch", "Iy", "p_theta", (0.0, BODY_ROTATIONS))
     roll = add_rotation(g, "roll", "Ix", "p_phi", (0.0, -BODY_ROTATIONS), inertia_above=-1.0)
     outputs = {"a_body": "dp_z/ms", "v_body": "p_z/ms", "a_pitch": "dp_theta/Iy",
@@ -98,21 +89,21 @@ def full_car_7dof(anti_roll_bars: bool = True, active: bool = False, semi_active
         ct = names["ct"] if tyre_dampers else None
         ahead, left = (1.0 if axle == "f" else -1.0), (1.0 if side == "l" else -1.0)
         x, y = ahead * HALF_WHEELBASE, left * HALF_TRACK
-        top = add_corner(g, c, ks=names["ks"], cs=names["cs"], kt=names["kt"],
+        top = qc.add_corner(g, c, ks=names["ks"], cs=names["cs"], kt=names["kt"],
                          mu=names["mu"], ct=ct, x=x, mirror=axle == "r", y=y + 3.0 * left,
                          flip=side == "l", actuator=actuator)
         g.connect(top, body)
         level, across = (x - ahead * LEVER_LEVEL, y), (x, y - left * LEVER_ACROSS)
         pitch_at, roll_at = (level, across) if side == "l" else (across, level)
         pitch_adds, roll_adds = axle == "r", side == "l"
-        add_lever(g, f"TF_pitch{suffix(c)}", pitch, top, arm, pitch_adds, pitch_at)
-        add_lever(g, f"TF_roll{suffix(c)}", roll, top, f"{track}/2", roll_adds, roll_at)
+        add_lever(g, f"TF_pitch{qc.suffix(c)}", pitch, top, arm, pitch_adds, pitch_at)
+        add_lever(g, f"TF_roll{qc.suffix(c)}", roll, top, f"{track}/2", roll_adds, roll_at)
         sp, sr = ("+" if pitch_adds else "-"), ("+" if roll_adds else "-")
         velocity = f"p_z/ms {sp} {arm}*p_theta/Iy {sr} {track}/2*p_phi/Ix"
-        outputs.update(corner_outputs(c, kt=names["kt"], ks=names["ks"], mu=names["mu"],
+        outputs.update(qc.corner_outputs(c, kt=names["kt"], ks=names["ks"], mu=names["mu"],
                                       ct=ct, body_velocity=velocity, actuator=actuator))
-        outputs[f"a_body{suffix(c)}"] = velocity.replace("p_", "dp_")
-        corners[c] = corner_info(
+        outputs[f"a_body{qc.suffix(c)}"] = velocity.replace("p_", "dp_")
+        corners[c] = qc.corner_info(
             c, axle="front" if axle == "f" else "rear", side="left" if side == "l" else "right",
             x=(1.0 if axle == "f" else -1.0, arm), y=(0.5 if side == "l" else -0.5, track),
             actuator=actuator)
@@ -129,9 +120,9 @@ def full_car_7dof(anti_roll_bars: bool = True, active: bool = False, semi_active
                               (x, 0.0), reach=(0.0, -1.3), spring=(-ahead * 1.4, 0.0))
             values[f"karb{axle}"] = 0.0
             outputs[f"arb_twist_{axle}"] = f"q_arb{axle}"
-    inputs = declare_actuated(g, ["v_rfl", "v_rfr", "v_rrl", "v_rrr"], list(CORNERS),
+    inputs = qc.declare_actuated(g, ["v_rfl", "v_rfr", "v_rrl", "v_rrr"], list(CORNERS),
                               actuator, values)
-    return _model(
+    return qc._model(
         "full_car_7dof", g, values, defaults, outputs,
         positive=("ms", "Ix", "Iy", "a", "b", "tf", "tr", "muf", "mur", "ksf", "ksr", "ktf",
                   "ktr"),
@@ -141,9 +132,9 @@ def full_car_7dof(anti_roll_bars: bool = True, active: bool = False, semi_active
         inputs=inputs,
         info={"kind": "ride", "dof": 7, "body": "body", "body_mass": "ms",
               "corners": corners, "front": ["fl", "fr"], "rear": ["rl", "rr"],
-              "actuation": actuator,
+              "qc.actuation": actuator,
               "wheelbase": ("a", "b"),
               "angular": {"pitch": ("a_pitch", "v_pitch"), "roll": ("a_roll", "v_roll")},
-              "wheels": {c: f"wheel{suffix(c)}" for c in CORNERS},
+              "wheels": {c: f"wheel{qc.suffix(c)}" for c in CORNERS},
               "anti_roll_bar": anti_roll_bars},
     )

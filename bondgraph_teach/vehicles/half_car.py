@@ -23,18 +23,9 @@ by the springs) the road never excites; transfer functions and variances do not 
 from __future__ import annotations
 
 from ..core.graph import BondGraph
+from . import quarter_car as qc  # the corner pieces every ride model is made of
 from .model import VehicleModel
 from .pitch_plane import JAZAR_FULL_CAR, add_lever, add_rotation
-from .quarter_car import (
-    _model,
-    actuation,
-    add_body,
-    add_corner,
-    corner_info,
-    corner_outputs,
-    declare_actuated,
-    suffix,
-)
 
 
 def add_anti_roll_bar(g: BondGraph, name: str, left: str, right: str, karb: str, track: str,
@@ -56,15 +47,15 @@ def add_anti_roll_bar(g: BondGraph, name: str, left: str, right: str, karb: str,
     g.add("0", id=junction, pos=(x, y))
     g.add("C", f"1/{karb}", id=name, state=f"q_{name}", label=f"C: 1/{karb}",
           pos=(x + spring[0], y + spring[1]))
-    g.add("TF", f"1/{track}", id=f"TF_{name}{suffix(left)}", label=f"TF: 1/{track}",
+    g.add("TF", f"1/{track}", id=f"TF_{name}{qc.suffix(left)}", label=f"TF: 1/{track}",
           pos=(x - dx, y - dy))
-    g.add("TF", f"1/{track}", id=f"TF_{name}{suffix(right)}", label=f"TF: 1/{track}",
+    g.add("TF", f"1/{track}", id=f"TF_{name}{qc.suffix(right)}", label=f"TF: 1/{track}",
           pos=(x + dx, y + dy))
-    g.connect(f"J1_susp{suffix(left)}", f"TF_{name}{suffix(left)}", port=1)
-    g.connect(f"TF_{name}{suffix(left)}", junction, port=2)
+    g.connect(f"J1_susp{qc.suffix(left)}", f"TF_{name}{qc.suffix(left)}", port=1)
+    g.connect(f"TF_{name}{qc.suffix(left)}", junction, port=2)
     g.connect(junction, name)
-    g.connect(junction, f"TF_{name}{suffix(right)}", port=2)
-    g.connect(f"TF_{name}{suffix(right)}", f"J1_susp{suffix(right)}", port=1)
+    g.connect(junction, f"TF_{name}{qc.suffix(right)}", port=2)
+    g.connect(f"TF_{name}{qc.suffix(right)}", f"J1_susp{qc.suffix(right)}", port=1)
     return name
 
 
@@ -95,9 +86,9 @@ def half_car_roll_4dof(asymmetric: bool = False, anti_roll_bar: bool = True,
     >>> sorted(half_car_roll_4dof(asymmetric=True).defaults)[:4]
     ['Ix', 'cs_l', 'cs_r', 'ct_l']
     """
-    actuator = actuation(active, semi_active)
+    actuator = qc.actuation(active, semi_active)
     g = BondGraph("roll-plane half car, 4 DOF", id="half_car_roll_4dof")
-    body = add_body(g, "ms", x=0.0, y=5.0)
+    body = qc.add_body(g, "ms", x=0.0, y=5.0)
     roll = add_rotation(g, "roll", "Ix", "p_phi", (0.0, 6.5))
     per_side = {"mu": 53.0, "ks": 10000.0, "cs": 1000.0, "kt": 200000.0}
     if tyre_dampers:
@@ -111,16 +102,16 @@ def half_car_roll_4dof(asymmetric: bool = False, anti_roll_bar: bool = True,
         name = {k: f"{k}_{side}" if asymmetric else k for k in per_side}
         values.update({name[k]: v for k, v in per_side.items()})
         ct = name.get("ct")
-        top = add_corner(g, side, ks=name["ks"], cs=name["cs"], kt=name["kt"],
+        top = qc.add_corner(g, side, ks=name["ks"], cs=name["cs"], kt=name["kt"],
                          mu=name["mu"], ct=ct, x=x, mirror=side == "r", actuator=actuator)
         g.connect(top, body)
-        add_lever(g, f"TF_roll{suffix(side)}", roll, top, "t/2", adds, (x * 0.6, 5.8))
+        add_lever(g, f"TF_roll{qc.suffix(side)}", roll, top, "t/2", adds, (x * 0.6, 5.8))
         sign = "+" if adds else "-"
-        outputs.update(corner_outputs(side, kt=name["kt"], ks=name["ks"], mu=name["mu"],
+        outputs.update(qc.corner_outputs(side, kt=name["kt"], ks=name["ks"], mu=name["mu"],
                                       ct=ct, body_velocity=f"p_z/ms {sign} t/2*p_phi/Ix",
                                       actuator=actuator))
-        outputs[f"a_body{suffix(side)}"] = f"dp_z/ms {sign} t/2*dp_phi/Ix"
-        corners[side] = corner_info(side, side="left" if side == "l" else "right",
+        outputs[f"a_body{qc.suffix(side)}"] = f"dp_z/ms {sign} t/2*dp_phi/Ix"
+        corners[side] = qc.corner_info(side, side="left" if side == "l" else "right",
                                     y=(0.5 if adds else -0.5, "t"), actuator=actuator)
     if anti_roll_bar:
         add_anti_roll_bar(g, "arb", "l", "r", "karb", "t", (0.0, 1.9), (2.5, 0.0),
@@ -128,8 +119,8 @@ def half_car_roll_4dof(asymmetric: bool = False, anti_roll_bar: bool = True,
         values["karb"] = 0.0
         outputs["arb_twist"] = "q_arb"
     side_names = [k for k in values if k[:2] in ("mu", "ks", "kt")]
-    inputs = declare_actuated(g, ["v_rl", "v_rr"], ["l", "r"], actuator, values)
-    return _model(
+    inputs = qc.declare_actuated(g, ["v_rl", "v_rr"], ["l", "r"], actuator, values)
+    return qc._model(
         "half_car_roll_4dof", g, values, defaults, outputs,
         positive=("ms", "Ix", "t", *side_names),
         nonnegative=tuple(k for k in values if k.startswith(("cs", "ct", "karb"))),
@@ -138,7 +129,7 @@ def half_car_roll_4dof(asymmetric: bool = False, anti_roll_bar: bool = True,
         "not from the table.",
         inputs=inputs,
         info={"kind": "ride", "dof": 4, "body": "body", "body_mass": "ms",
-              "corners": corners, "front": ["l", "r"], "rear": [], "actuation": actuator,
+              "corners": corners, "front": ["l", "r"], "rear": [], "qc.actuation": actuator,
               "angular": {"roll": ("a_roll", "v_roll")},
               "wheels": {"l": "wheel_l", "r": "wheel_r"},
               "asymmetric": asymmetric, "anti_roll_bar": anti_roll_bar},

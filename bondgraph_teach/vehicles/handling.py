@@ -196,7 +196,7 @@ def linear_response(model: SingleTrackModel, delta: Callable | float, t: Sequenc
 def nonlinear_response(model: SingleTrackModel, delta: Callable | float, t: Sequence[float],
                        max_step: float = 0.02, **overrides: float):
     """The model's own (nonlinear) equations integrated for ``delta(t)`` from straight running;
-    a :class:`~bondgraph_teach.analysis.simulation.SimulationResult` sampled at ``t``."""
+    a :class:`~bondgraph_teach.analysis.TimeResponse` sampled at ``t``."""
     grid = np.asarray(t, dtype=float)
     steer = (lambda s: float(delta(s))) if callable(delta) else float(delta)
     return model.simulate((float(grid[0]), float(grid[-1])), steer, t_eval=grid,

@@ -16,17 +16,8 @@ rotation side (corner velocity = arm * angular rate); the bond directions give t
 from __future__ import annotations
 
 from ..core.graph import BondGraph
+from . import quarter_car as qc  # the corner pieces every ride model is made of
 from .model import VehicleModel
-from .quarter_car import (
-    _model,
-    actuation,
-    add_body,
-    add_corner,
-    corner_info,
-    corner_outputs,
-    declare_actuated,
-    suffix,
-)
 
 JAZAR_FULL_CAR = (
     "R. N. Jazar, Vehicle Dynamics: Theory and Application, Springer, 2008, ch. 13 "
@@ -93,16 +84,16 @@ def pitch_plane_4dof(active: bool = False, semi_active: bool = False, tyre_dampe
     :func:`~bondgraph_teach.vehicles.quarter_car.add_corner`).
 
     Outputs: ``a_body``, ``v_body`` (centre of mass), ``a_pitch``, ``v_pitch`` (rad/s^2,
-    rad/s), and per axle (suffix ``_f``, ``_r``) ``susp``, ``tyre``, ``Ft``, ``v_wheel``,
+    rad/s), and per axle (qc.suffix ``_f``, ``_r``) ``susp``, ``tyre``, ``Ft``, ``v_wheel``,
     ``a_wheel``, ``v_body`` and ``a_body`` of the body point above the axle.
 
     >>> m = pitch_plane_4dof()
     >>> [s.name for s in m.equations().inputs]
     ['v_rf', 'v_rr']
     """
-    actuator = actuation(active, semi_active)
+    actuator = qc.actuation(active, semi_active)
     g = BondGraph("pitch-plane car, 4 DOF", id="pitch_plane_4dof")
-    body = add_body(g, "ms", x=0.0, y=4.5)
+    body = qc.add_body(g, "ms", x=0.0, y=4.5)
     pitch = add_rotation(g, "pitch", "Iy", "p_theta", (0.0, 6.0))
     corners = {"f": ("a", False, 3.5, "muf", "ksf", "csf", "ktf", "ctf"),
                "r": ("b", True, -3.5, "mur", "ksr", "csr", "ktr", "ctr")}
@@ -111,15 +102,15 @@ def pitch_plane_4dof(active: bool = False, semi_active: bool = False, tyre_dampe
     info_corners = {}
     for c, (arm, adds, x, mu, ks, cs, kt, ct) in corners.items():  # wheels out, springs in
         ct = ct if tyre_dampers else None
-        top = add_corner(g, c, ks=ks, cs=cs, kt=kt, mu=mu, ct=ct, x=x, mirror=x > 0,
+        top = qc.add_corner(g, c, ks=ks, cs=cs, kt=kt, mu=mu, ct=ct, x=x, mirror=x > 0,
                          actuator=actuator)
         g.connect(top, body)
-        add_lever(g, f"TF_pitch{suffix(c)}", pitch, top, arm, adds, (x * 0.6, 5.3))
+        add_lever(g, f"TF_pitch{qc.suffix(c)}", pitch, top, arm, adds, (x * 0.6, 5.3))
         sign = "+" if adds else "-"
-        outputs.update(corner_outputs(c, kt=kt, ks=ks, mu=mu, ct=ct, actuator=actuator,
+        outputs.update(qc.corner_outputs(c, kt=kt, ks=ks, mu=mu, ct=ct, actuator=actuator,
                                       body_velocity=f"p_z/ms {sign} {arm}*p_theta/Iy"))
-        outputs[f"a_body{suffix(c)}"] = f"dp_z/ms {sign} {arm}*dp_theta/Iy"
-        info_corners[c] = corner_info(c, axle="front" if c == "f" else "rear",
+        outputs[f"a_body{qc.suffix(c)}"] = f"dp_z/ms {sign} {arm}*dp_theta/Iy"
+        info_corners[c] = qc.corner_info(c, axle="front" if c == "f" else "rear",
                                       x=(1.0, arm) if c == "f" else (-1.0, arm),
                                       actuator=actuator)
     values = {"ms": 840.0, "Iy": 1100.0, "a": 1.4, "b": 1.47, "muf": 106.0, "mur": 152.0,
@@ -127,8 +118,8 @@ def pitch_plane_4dof(active: bool = False, semi_active: bool = False, tyre_dampe
               "ktf": 400000.0, "ktr": 400000.0}
     if tyre_dampers:
         values.update(ctf=0.0, ctr=0.0)
-    inputs = declare_actuated(g, ["v_rf", "v_rr"], list(corners), actuator, values)
-    return _model(
+    inputs = qc.declare_actuated(g, ["v_rf", "v_rr"], list(corners), actuator, values)
+    return qc._model(
         "pitch_plane_4dof", g, values, defaults, outputs,
         positive=("ms", "Iy", "a", "b", "muf", "mur", "ksf", "ksr", "ktf", "ktr"),
         nonnegative=("csf", "csr", "ctf", "ctr"),
@@ -136,7 +127,7 @@ def pitch_plane_4dof(active: bool = False, semi_active: bool = False, tyre_dampe
         "damping csf = csr = 2000 N s/m per axle is a typical value, not from the table.",
         inputs=inputs,
         info={"kind": "ride", "dof": 4, "body": "body", "body_mass": "ms",
-              "corners": info_corners, "front": ["f"], "rear": ["r"], "actuation": actuator,
+              "corners": info_corners, "front": ["f"], "rear": ["r"], "qc.actuation": actuator,
               "wheelbase": ("a", "b"), "angular": {"pitch": ("a_pitch", "v_pitch")},
               "wheels": {"f": "wheel_f", "r": "wheel_r"}},
     )

@@ -24,16 +24,17 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis.linear import LinearModel, MeanSquare
+from ..analysis import LinearModel, MeanSquare, cascade
 from ..core.errors import ParameterError
+from ..core.values import as_number
 from ..inputs import roads
 from .model import VehicleModel
 from .ride_geometry import _info, _is_rear, _is_right, _wheelbase_delay, displacement_outputs
 
 
 def _series(first: tuple, second: tuple) -> tuple:
-    """State space of ``second`` driven by the output of ``first`` (roads._cascade)."""
-    return roads._cascade(first, second)
+    """State space of ``second`` driven by the output of ``first``."""
+    return cascade(first, second)
 
 
 def _filter(corner_rad_s: float | None) -> tuple:
@@ -116,7 +117,10 @@ def random_road_model(model: VehicleModel, speed: float, *, correlation: str = "
     values, lm = model.parameters(**overrides), model.linear(**overrides)
     info = _info(model)
     tau = _wheelbase_delay(model, values, speed)
-    corner_freq = None if n_min is None else 2 * np.pi * roads._positive("n_min", n_min) * speed
+    corner_freq = None
+    if n_min is not None:
+        corner_freq = 2 * np.pi * as_number(n_min, "n_min", positive=True,
+                                            unit=" cycles/m") * speed
     sided = any(c["side"] for c in info["corners"].values())
     if correlation not in ("identical", "independent"):
         raise ParameterError(f"correlation must be 'identical' or 'independent', got "

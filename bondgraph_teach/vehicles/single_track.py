@@ -288,8 +288,9 @@ class SingleTrackModel(VehicleModel):
         return MagicFormula(B=stiffness / (shape * peak), C=shape, D=peak, E=p[f"curv_{axle}"])
 
     # ---- the linearised model ----------------------------------------------------------
-    def linearised_matrices(self) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Matrix]:
-        """Symbolic (A, B, C, D) at straight running, from ``equations().linearize()``."""
+    def linearize(self) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Matrix]:
+        """Symbolic (A, B, C, D) at straight running, from ``equations().linearize()`` (the
+        package's one spelling, as :meth:`StateEquations.linearize`)."""
         return self._symbolic()[0]
 
     def _symbolic(self):

@@ -69,8 +69,17 @@ def close_figure(fig: Any) -> None:
         pass
 
 
+def IMAGE_LAYOUT() -> w.Layout:  # noqa: N802 - reads as the constant it stands for
+    """The layout of every picture widget: its own pixel size, never wider than the page.
+
+    In a JupyterLab output a widget box stretches its children to its width (flex); an
+    image 373 px wide then showed at 964 px, blurred. ``align_self`` stops the stretch.
+    """
+    return w.Layout(max_width="100%", height="auto", align_self="flex-start")
+
+
 def image_widget(png: bytes) -> w.Image:
-    return w.Image(value=png, format="png", layout=w.Layout(max_width="100%", height="auto"))
+    return w.Image(value=png, format="png", layout=IMAGE_LAYOUT())
 
 
 def _fallback_bundle(png: bytes, alt: str) -> dict[str, str]:

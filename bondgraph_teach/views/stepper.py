@@ -26,6 +26,7 @@ from typing import Any
 import ipywidgets as w
 
 from ..core.graph import BondGraph
+from .display import IMAGE_LAYOUT
 from .draw import Frame, StepPictures
 
 
@@ -97,7 +98,7 @@ class CausalityStepper(w.VBox):
                                         layout=w.Layout(width="8em"))
         self.next_button = w.Button(description="Next", icon="arrow-right",
                                     layout=w.Layout(width="8em"))
-        self.image = w.Image(format="png", layout=w.Layout(max_width="100%", height="auto"))
+        self.image = w.Image(format="png", layout=IMAGE_LAYOUT())
         self.caption = w.HTML()
         self.table = w.HTML()
         self.previous_button.on_click(lambda _: self.go(self.step - 1))
