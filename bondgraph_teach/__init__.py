@@ -22,6 +22,7 @@ from .core import (
     CausalityConflict,
     DerivationError,
     Element,
+    ExpressionError,
     FormatError,
     GraphError,
     NonlinearModelError,
@@ -40,7 +41,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Bond", "BondGraph", "BondGraphError", "CausalityConflict", "CausalityResult",
-    "DerivationError", "Element", "FormatError", "GraphError", "LinearModel",
+    "DerivationError", "Element", "ExpressionError", "FormatError", "GraphError", "LinearModel",
     "NonlinearModelError", "ParameterError", "StateEquations", "activity", "analysis",
     "assign_causality",
     "causality", "causality_stepper", "draw", "draw_steps", "equations", "examples",

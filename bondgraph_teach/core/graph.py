@@ -325,9 +325,12 @@ class BondGraph:
         return 1 if into else -1
 
     # -- the later stages (registered by their layers, see :mod:`.pipeline`) -----------
-    def assign_causality(self):
-        """Run the sequential causality assignment; see :mod:`bondgraph_teach.causality`."""
-        return stage("assign_causality")(self)
+    def assign_causality(self, *, storage: dict[str, str] | None = None):
+        """Run the sequential causality assignment; see :mod:`bondgraph_teach.causality`.
+
+        ``storage`` fixes the causality of some storage elements (``{"m2": "integral"}``).
+        """
+        return stage("assign_causality")(self, storage=storage)
 
     def state_equations(self, outputs: dict | None = None, **options: Any):
         """Derive the state equations; see :mod:`bondgraph_teach.equations`."""
