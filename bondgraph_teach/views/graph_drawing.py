@@ -131,7 +131,8 @@ def _canvas(lay: Layout, ax: Any, figsize: Any, fontsize: float | None, title: s
     title_h = 2.2 if title else 0.0
     legend_h = (len(entries) // columns * 1.3 * 0.9 + 1.2) if legend else 0.0
     extra_em = title_h + legend_h
-    if ax is not None:
+    given = ax is not None
+    if given:
         fig = ax.figure
         box = ax.get_position()
         fw, fh = fig.get_size_inches()
@@ -151,7 +152,11 @@ def _canvas(lay: Layout, ax: Any, figsize: Any, fontsize: float | None, title: s
         ax = fig.add_axes((0.0, bottom, 1.0, max(1.0 - bottom - top, 0.05)))
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
-    ax.set_aspect("equal", adjustable="datalim")
+    # In the caller's axes or figure size the box shrinks to the drawing: with fixed limits,
+    # adjusting the data limits instead makes matplotlib warn on every draw ("Ignoring fixed
+    # y limits"). Our own figure is sized to the drawing, so either way is exact there.
+    own = not given and figsize is None
+    ax.set_aspect("equal", adjustable="datalim" if own else "box")
     ax.set_axis_off()
     return fig, ax, float(size), columns
 
