@@ -94,7 +94,7 @@ class Trajectory:
 def equations_of(subject: Any):
     """The state equations of a model (anything with ``equations()``) or of a graph."""
     if isinstance(subject, BondGraph):
-        return subject.derived("activity:equations", lambda: state_equations(subject))
+        return state_equations(subject)  # cached on the graph until it is edited
     if hasattr(subject, "equations"):
         return subject.equations()
     raise ParameterError(f"expected a bond graph or a model with equations(), got {subject!r}")

@@ -74,13 +74,10 @@ class Subsystem:
     signals_in: list[str] = field(default_factory=list)
     signals_out: list[str] = field(default_factory=list)
     inputs: list[str] | None = None
-    _equations: Any = None
 
     def equations(self):
-        if self._equations is None:
-            self._equations = state_equations(self.graph, outputs=self.outputs,
-                                              inputs=self.inputs)
-        return self._equations
+        """Derived once per graph version (``state_equations`` caches on the graph)."""
+        return state_equations(self.graph, outputs=self.outputs, inputs=self.inputs)
 
     def parameters(self, **overrides: float) -> dict[str, float]:
         return {**self.values, **overrides}
