@@ -1,86 +1,117 @@
 """The chapters' page-computed explorers: what a reader waits for, from a slider's input event
 to the painted frame, in headless Chromium (``/usr/bin/chromium``), offline.
 
-Every ride chapter's figure (:data:`bondgraph_teach.views.ride_page_figures.PAGE_EXPLORERS`,
-what the chapters show) is put in a page; the benchmark moves its sliders in turn, 20 moves,
-and times each from the ``input`` event to the ``requestAnimationFrame`` callback after the
-redraw (the next painted frame). It prints the median and the worst move against the
-targets (quarter cars 10 ms, full car 50 ms; the 4-DOF cars 50 ms), the time until the
-canvases are redrawn (at 60 frames a second a painted frame waits up to 16.7 ms more) and
-the page's own compute time (model, modes, sweeps, responses, Lyapunov).
+Every page figure of the chapters (:data:`FIGURES`: the ride chapters' and the
+active-suspension chapter's) is put in a page; the benchmark moves its sliders in turn with
+real key presses (ArrowRight/ArrowLeft on the focused slider, as a reader does with the
+keyboard; a drag delivers the same ``input`` events), 20 moves at random moments within the
+display's frame, and times each from the event's own time stamp (``event.timeStamp``, when
+the browser received the key) to the end of the next frame's rendering (a message posted from
+the ``requestAnimationFrame`` callback runs after that frame's style, layout and paint).
 
-    .venv/bin/python benchmarks/page_figures.py
+It runs twice: at the display rate (60 frames a second, where a move also waits for the next
+frame, 8 ms on average and up to 16.7 ms) and with the frame-rate limit off
+(``--disable-frame-rate-limit --disable-gpu-vsync``: a frame is painted as soon as the page is
+done, so the time is the page's own latency, what a faster display would show). The targets
+(quarter cars 10 ms, the 4- and 7-DOF cars 50 ms) are judged on the second; both are printed,
+with the page's own compute time (model, modes, sweeps, responses, Lyapunov, Riccati).
+
+    .venv/bin/python benchmarks/page_figures.py [figure ...]
 """
 
 from __future__ import annotations
 
+import random
 import statistics
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 from playwright.sync_api import sync_playwright
 
+from bondgraph_teach.views import control_page_figures
 from bondgraph_teach.views.ride_page_figures import PAGE_EXPLORERS
 
 MOVES = 20
-TARGET_MS = {"quarter_car_1dof": 10.0, "quarter_car_2dof": 10.0, "random_road": 10.0,
-             "pitch_plane_4dof": 50.0, "half_car_roll_4dof": 50.0, "full_car_7dof": 50.0}
+FIGURES = {**PAGE_EXPLORERS, "skyhook": control_page_figures.skyhook_page}
+if hasattr(control_page_figures, "lqr_page"):
+    FIGURES["lqr"] = control_page_figures.lqr_page
+TARGET_MS = {"pitch_plane_4dof": 50.0, "half_car_roll_4dof": 50.0, "full_car_7dof": 50.0}
+UNLIMITED = ["--disable-frame-rate-limit", "--disable-gpu-vsync"]
 
-MEASURE = """
-async (moves) => {
+LISTEN = """() => {
+  window.bgtLatency = []; window.bgtCompute = [];
   const el = document.querySelector('.bgt-page');
-  const inputs = Array.from(el.querySelectorAll('input[type=range]'));
-  const frame = () => new Promise((r) => requestAnimationFrame(() => r()));
-  await frame(); await frame();
-  const waits = [], computes = [], drawn = [];
-  for (let k = 0; k < moves; k++) {
-    const input = inputs[k % inputs.length];
-    const before = el.bgtUpdates;
-    const t0 = performance.now();
-    input.value = String((Number(input.value) + 7) % (Number(input.max) + 1));
-    input.dispatchEvent(new Event('input'));
-    await null; await null;  // uPlot commits its redraw in a microtask
-    drawn.push(performance.now() - t0);
-    while (el.bgtUpdates === before) await frame();
-    await frame();
-    waits.push(performance.now() - t0);
-    computes.push(el.bgtLastComputeMs);
+  for (const input of el.querySelectorAll('input[type=range]')) {
+    input.addEventListener('input', (event) => {
+      const received = event.timeStamp;
+      requestAnimationFrame(() => {
+        const channel = new MessageChannel();
+        channel.port1.onmessage = () => {
+          window.bgtLatency.push(performance.now() - received);
+          window.bgtCompute.push(el.bgtLastComputeMs);
+        };
+        channel.port2.postMessage(0);
+      });
+    });
   }
-  return {waits, computes, drawn};
-}
-"""
+}"""
+
+
+def _page_file(folder: str, name: str) -> Path:
+    path = Path(folder) / f"{name}.html"
+    path.write_text("<!doctype html><html><head><meta charset='utf-8'></head><body>"
+                    f"{FIGURES[name]()._repr_html_()}</body></html>")
+    return path
+
+
+def _moves(browser, path: Path, rng: random.Random) -> tuple[list[float], list[float]]:
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.route("http*://**", lambda route: route.abort())  # offline
+    page.goto(path.as_uri())
+    page.evaluate(LISTEN)
+    sliders = page.locator(".bgt-page input[type=range]")
+    for k in range(MOVES):
+        slider = sliders.nth(k % sliders.count())
+        slider.focus()
+        time.sleep(rng.uniform(0.0, 1 / 60))  # a random moment within the frame
+        page.keyboard.press("ArrowRight" if (k // sliders.count()) % 2 == 0 else "ArrowLeft")
+        time.sleep(0.04)
+    page.wait_for_function(f"window.bgtLatency.length >= {MOVES}")
+    result = page.evaluate("[window.bgtLatency, window.bgtCompute]")
+    page.close()
+    return result
 
 
 def measure(names: list[str] | None = None) -> dict[str, dict[str, float]]:
-    """name -> {median, worst, drawn, compute, target} in ms, for each chapter figure."""
-    out = {}
+    """name -> {display, unlimited, worst, compute, target} in ms, for each figure."""
+    names = names or list(FIGURES)
+    out: dict[str, dict[str, float]] = {name: {} for name in names}
+    rng = random.Random(1)
     with tempfile.TemporaryDirectory() as folder, sync_playwright() as p:
-        browser = p.chromium.launch(executable_path="/usr/bin/chromium")
-        for name in names or list(PAGE_EXPLORERS):
-            path = Path(folder) / "page.html"
-            path.write_text("<!doctype html><html><head><meta charset='utf-8'></head><body>"
-                            f"{PAGE_EXPLORERS[name]()._repr_html_()}</body></html>")
-            page = browser.new_page(viewport={"width": 1280, "height": 900})
-            page.route("http*://**", lambda route: route.abort())  # offline
-            page.goto(path.as_uri())
-            result = page.evaluate(MEASURE, MOVES)
-            out[name] = {"median": statistics.median(result["waits"]),
-                         "worst": max(result["waits"]),
-                         "drawn": statistics.median(result["drawn"]),
-                         "compute": statistics.median(result["computes"]),
-                         "target": TARGET_MS[name]}
-            page.close()
-        browser.close()
+        paths = {name: _page_file(folder, name) for name in names}
+        for key, args in (("display", []), ("unlimited", UNLIMITED)):
+            browser = p.chromium.launch(executable_path="/usr/bin/chromium", args=args)
+            for name in names:
+                latency, compute = _moves(browser, paths[name], rng)
+                out[name][key] = statistics.median(latency)
+                if key == "unlimited":
+                    out[name]["worst"] = max(latency)
+                    out[name]["compute"] = statistics.median(compute)
+                    out[name]["target"] = TARGET_MS.get(name, 10.0)
+                    out[name]["median"] = out[name]["unlimited"]  # the judged number
+                    out[name]["drawn"] = out[name]["display"]
+            browser.close()
     return out
 
 
 def main() -> int:
-    print(f"{'figure':20s} {'to frame, median':>17s} {'worst':>7s} {'to redrawn':>11s} "
-          f"{'compute':>8s} {'target':>7s} {'ratio':>6s}  verdict (ms)")
+    print(f"{'figure':20s} {'60 Hz':>7s} {'unlimited':>10s} {'worst':>7s} {'compute':>8s} "
+          f"{'target':>7s} {'ratio':>6s}  verdict (ms, medians of {MOVES} moves)")
     for name, r in measure(sys.argv[1:] or None).items():
-        ratio = r["median"] / r["target"]
-        print(f"{name:20s} {r['median']:17.1f} {r['worst']:7.1f} {r['drawn']:11.1f} "
+        ratio = r["unlimited"] / r["target"]
+        print(f"{name:20s} {r['display']:7.1f} {r['unlimited']:10.1f} {r['worst']:7.1f} "
               f"{r['compute']:8.1f} {r['target']:7.0f} {ratio:6.2f}  "
               f"{'ok' if ratio < 1 else 'over target'}")
     return 0
