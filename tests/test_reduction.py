@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from bondgraph_teach.analysis import reduction
 from bondgraph_teach.analysis.activity import Scenario, activity
 from bondgraph_teach.analysis.reduction import reduce, without
 from bondgraph_teach.core.errors import ParameterError
@@ -98,3 +99,22 @@ def test_one_source_holds_a_junction():
     r = reduce(model, scenarios.bump(model), remove=["spring", "damper"], how="ground")
     assert [x.how for x in r.removed] == ["ground", "cut"]
     assert "q_s" not in [s.name for s in r.equations.states]
+
+
+def test_groundings_that_overdetermine_the_graph_become_cuts():
+    """A 5 cm bump at 20 m/s with threshold 0.3 grounds the wheel, the damper and the body;
+    held body and locked damper would fix the wheel a second time (a causality conflict), so
+    the least active of the colliding groundings is cut instead and the rest stand."""
+    model = quarter_car_2dof()
+    scenario = scenarios.bump(model, height=0.05, length=0.5, speed=20.0)
+    r = reduce(model, scenario, threshold=0.3)
+    how = {x.element: x.how for x in r.removed}
+    assert set(how) == {"wheel", "damper", "spring", "body", "tyre_damper"}
+    switched = [e for e, h in how.items() if h == "cut"
+                and reduction.how_to_remove(r.activity, e)[0] == "ground"]
+    assert switched, "a grounding had to become a cut"
+    for e in switched:  # each switched one is the least active of the groundings it met
+        assert "cut" in next(x.meaning for x in r.removed if x.element == e)
+    assert r.energy_holds()
+    r.graph.assign_causality()  # causal
+

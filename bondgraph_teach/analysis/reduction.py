@@ -31,7 +31,7 @@ import numpy as np
 import sympy as sp
 
 from ..core import parse_expr, symbol
-from ..core.errors import ParameterError
+from ..core.errors import CausalityConflict, ParameterError
 from ..core.graph import BondGraph
 from ..equations import rate_symbol
 from .activity import ActivityResult, Scenario, Trajectory, activity, equations_of, run
@@ -288,6 +288,31 @@ def _held(graph: BondGraph, junction: str, grounded: dict[str, str]) -> bool:
     return False
 
 
+def _conflicting_groundings(graph: BondGraph, names: list[str], grounded: dict[str, str],
+                            index: dict[str, float]) -> list[str]:
+    """The grounded elements to cut instead, so that the reduced graph has a causality.
+
+    Two groundings far apart can still over-determine the graph between them (a body held
+    still and a damper locked fix the wheel too, which then has no inertia left to take the
+    flow): the assignment reports the sources that collide, and the least active grounded
+    one among them is cut instead, until the graph is causal. A conflict no grounding
+    causes is the reduction's to report, naming the elements."""
+    grounded, switched = dict(grounded), []
+    while True:
+        cut = [e for e in names if e not in grounded]
+        try:
+            without(graph, cut, grounded=grounded).assign_causality()
+            return switched
+        except CausalityConflict as conflict:
+            culprits = [e for e in conflict.sources if e in grounded]
+            if not culprits:
+                raise ParameterError(f"removing {', '.join(names)} leaves no causal "
+                                     f"assignment: {conflict}") from conflict
+            weakest = min(culprits, key=lambda e: index.get(e, 0.0))
+            del grounded[weakest]
+            switched.append(weakest)
+
+
 def reduce(subject: Any, scenario: Scenario | None = None, *, keep: float | None = 0.99,
            threshold: float | None = None, remove: list[str] | None = None,
            how: str = "auto", result: ActivityResult | None = None) -> Reduction:
@@ -308,7 +333,8 @@ def reduce(subject: Any, scenario: Scenario | None = None, *, keep: float | None
     scenario = result.scenario
     names = list(remove) if remove is not None else result.removable(keep, threshold)
     graph = result.graph
-    removals, cut, grounded = [], [], {}
+    choices: dict[str, tuple[str, str]] = {}
+    grounded: dict[str, str] = {}
     for e in names:
         el = graph[e]
         if el.type not in ("I", "C", "R"):
@@ -317,17 +343,24 @@ def reduce(subject: Any, scenario: Scenario | None = None, *, keep: float | None
         chosen, junction = how_to_remove(result, e)
         if how != "auto" and graph[junction].is_junction:
             chosen = how
-        jtype = graph[junction].type
         if chosen == "ground" and _held(graph, junction, grounded):
             chosen = "cut"  # one source holds a junction; a second would conflict with it
+        choices[e] = (chosen, junction)
+        if chosen == "ground":
+            grounded[e] = "Sf" if graph[junction].type == "1" else "Se"
+    for e in _conflicting_groundings(graph, names, grounded, result.index):
+        choices[e] = ("cut", choices[e][1])
+        del grounded[e]
+    removals, cut = [], [e for e in names if choices[e][0] == "cut"]
+    for e in names:
+        chosen, junction = choices[e]
+        jtype = graph[junction].type
         if chosen == "cut":
-            cut.append(e)
             zeroed = {"1": "e", "0": "f"}.get(jtype)
         else:
-            grounded[e] = "Sf" if jtype == "1" else "Se"
             zeroed = "f" if jtype == "1" else "e"
-        meaning = MEANING.get((jtype, el.type, zeroed), f"its bond to {junction} is cut")
-        removals.append(Removal(e, el.type, junction, result.index.get(e, 0.0), chosen,
+        meaning = MEANING.get((jtype, graph[e].type, zeroed), f"its bond to {junction} is cut")
+        removals.append(Removal(e, graph[e].type, junction, result.index.get(e, 0.0), chosen,
                                 f"{chosen}: {meaning}"))
     reduced = reduced_model(subject, cut, grounded)
     states = {s.name for s in equations_of(reduced).states}
