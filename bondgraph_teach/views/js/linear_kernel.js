@@ -308,13 +308,18 @@
 
   /* P with A P + P A^T + G G^T = 0 (A Hurwitz), on the n(n+1)/2 symmetric unknowns. */
   function lyapunov(A, G) {
+    return lyapunovSymmetric(A, G.mmul(G.transpose()));
+  }
+
+  /* P with A P + P A^T + S = 0 for a symmetric S (A Hurwitz): the same Kronecker form
+   * (the Riccati kernel's Newton steps solve A_k^T P + P A_k + S_k = 0 with it). */
+  function lyapunovSymmetric(A, S) {
     const n = A.rows;
     if (n === 0) return new Matrix(0, 0);
     const index = (i, j) => (i <= j ? i * n - (i * (i - 1)) / 2 + (j - i)
                                      : j * n - (j * (j - 1)) / 2 + (i - j));
     const N = (n * (n + 1)) / 2;
     const K = new Matrix(N, N), rhs = new Matrix(N, 1);
-    const GGt = G.mmul(G.transpose());
     for (let i = 0; i < n; i++) {
       for (let j = i; j < n; j++) {
         const row = index(i, j);
@@ -323,7 +328,7 @@
           K.set(row, index(k, j), K.get(row, index(k, j)) + A.get(i, k));
           K.set(row, index(i, k), K.get(row, index(i, k)) + A.get(j, k));
         }
-        rhs.set(row, 0, -GGt.get(i, j));
+        rhs.set(row, 0, -0.5 * (S.get(i, j) + S.get(j, i)));
       }
     }
     const p = ml.solve(K, rhs);
@@ -377,5 +382,5 @@
   }
 
   return { balance, eigenvalues, modes, frequencyResponse, expm, fohMatrices, timeResponse,
-           meanSquare, lyapunov, krylovBasis };
+           meanSquare, lyapunov, lyapunovSymmetric, krylovBasis, toMatrix };
 });
