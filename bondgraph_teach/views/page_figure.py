@@ -40,8 +40,8 @@ from .page_road_inputs import Bump
 __all__ = ["Bump", "PageFigure", "Slider", "page_explorer", "panel"]
 
 JS = Path(__file__).parent / "js"
-SCRIPTS = ("vendor/ml-matrix-6.15.1.umd.js", "linear_kernel.js", "road_kernel.js",
-           "page_explorer.js")
+SCRIPTS = ("vendor/ml-matrix-6.15.1.umd.js", "linear_kernel.js", "riccati_kernel.js",
+           "road_kernel.js", "page_explorer.js")
 UPLOT = "vendor/uPlot-1.6.32.iife.min.js"
 STYLE = """
 .bgt-page { font: 14px/1.4 system-ui, sans-serif; max-width: 100%; overflow-x: auto; }
@@ -212,6 +212,7 @@ def page_explorer(
     integrals: dict[str, str] | None = None,
     title: str | None = None,
     width: int = 960,
+    design: dict[str, Any] | None = None,
 ) -> PageFigure:
     """An explorer of ``model`` with ``sliders`` over the ``panels`` (see :func:`panel`).
 
@@ -222,11 +223,26 @@ def page_explorer(
     ``integrals`` adds outputs that integrate an output or an input exactly
     (``{"z_body": "v_body"}``); ``signals`` names outputs that ``readouts`` (peaks, the
     wheelbase delay, lift-off, RMS: see ``js/page_explorer.js``) read.
+
+    ``design`` makes the page design a state feedback at every move (``js/riccati_kernel.js``):
+    ``model`` is then a closed loop with a ``plant`` (built with actuators) whose
+    :meth:`linear` is the design at its parameters, and ``design`` names the LQR problem:
+    ``{"actuators": [input names], "weights": {output: number or parameter name},
+    "force": number or parameter name, "switch": parameter name}``; the page builds the
+    plant's matrices, solves the Riccati equation and closes the loop (with
+    ``switch`` = 0, the starting value of the dashed curves, the gain is zero).
     """
-    eq = model.equations()
+    plant = getattr(model, "plant", None) if design is not None else None
+    if design is not None and (plant is None or integrals):
+        raise ParameterError("page_explorer: a design needs a closed-loop model with a plant "
+                             "and no integrals")
+    eq = (plant or model).equations()
     integrals = dict(integrals or {})
     names = list(eq.outputs) + list(integrals)
     used = {p.name for p in eq.parameters}
+    if design is not None:
+        used |= {w for w in [*design["weights"].values(), design["force"], design["switch"]]
+                 if isinstance(w, str)}
     defaults = {k: v for k, v in model.defaults.items() if k in used}
     scenario: dict[str, Any] = {}
     if speed is not None:
@@ -248,6 +264,9 @@ def page_explorer(
         "signals": {k: names.index(v) for k, v in (signals or {}).items()},
         "integrals": integrals,
     }
+    if design is not None:
+        config["design"] = _design_spec(eq, names, design)
+        config["start"][design["switch"]] = 1.0
     if any(p["kind"] == "time" for p in panels) or signals:
         if t is None or (u is None and bump is None):
             raise ParameterError("page_explorer: time panels need the samples t and the "
@@ -279,9 +298,29 @@ def page_explorer(
         config["panels"].append(spec)
     from .ride_figures import default_picture
 
-    png = default_picture(config, _numeric_model(eq, integrals, {**defaults, **config["start"]}),
-                          _numeric_model(eq, integrals, defaults), model)
+    if design is not None:  # the package's own design (python-control) for the picture
+        started, reference = model.linear(**config["start"]), model.linear()
+    else:
+        started = _numeric_model(eq, integrals, {**defaults, **config["start"]})
+        reference = _numeric_model(eq, integrals, defaults)
+    png = default_picture(config, started, reference, model)
     return PageFigure(config, model_javascript(eq, integrals=integrals), png)
+
+
+def _design_spec(eq: Any, names: list[str], design: dict[str, Any]) -> dict[str, Any]:
+    """The LQR problem as the page reads it: input columns and output rows by index."""
+    inputs = [u.name for u in eq.inputs]
+    for name in design["actuators"]:
+        if name not in inputs:
+            raise ParameterError(f"page_explorer: the design's actuator {name!r} is not an "
+                                 f"input ({', '.join(inputs)})")
+    for name in design["weights"]:
+        if name not in names:
+            raise ParameterError(f"page_explorer: the design weighs {name!r}, which is not an "
+                                 f"output ({', '.join(names)})")
+    return {"actuators": [inputs.index(a) for a in design["actuators"]],
+            "weights": [[names.index(y), w] for y, w in design["weights"].items()],
+            "force": design["force"], "switch": design["switch"]}
 
 
 def _numeric_model(eq: Any, integrals: dict[str, str], values: dict[str, float]) -> LinearModel:

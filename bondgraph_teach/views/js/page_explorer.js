@@ -2,8 +2,10 @@
  * speed and road class), and at every move the model's modes, frequency responses, time
  * responses, road PSDs and RMS values recomputed in the page (LinearKernel, RoadKernel) and
  * drawn with uPlot. Built by bondgraph_teach.views.page_figure, which supplies `config` (see
- * there) and the model function generated from the derived equations. Works with no kernel
- * and no network: everything it needs is inlined.
+ * there) and the model function generated from the derived equations. With `config.design`
+ * that function gives the plant with its actuators, and every move first designs the LQR
+ * gain and closes the loop (RiccatiKernel.designedModel). Works with no kernel and no
+ * network: everything it needs is inlined.
  */
 (function (root) {
   "use strict";
@@ -84,7 +86,8 @@
       const colour = COLOURS[k % COLOURS.length];
       series.push({ label: name, stroke: colour, width: 2 });
       if (panel.reference[k]) {
-        series.push({ label: name + ", default", stroke: colour + "99", width: 1.2,
+        series.push({ label: name + ", " + (panel.referenceName || "default"),
+                      stroke: colour + "99", width: 1.2,
                       dash: [6, 4] });
       }
     });
@@ -113,7 +116,8 @@
     const K = root.LinearKernel;
     const model = makeModel(p);
     const speed = p.speed === undefined ? config.speed : p.speed;
-    const out = { modes: K.modes(model), panels: [], rms: null, signals: {} };
+    const out = { modes: K.modes(model), panels: [], rms: null, signals: {},
+                  gain: model.gain || null, riccati: model.riccati || null };
     let road = null, W = null;
     if (config.road) {
       road = root.RoadKernel.roadModel(model, config.road.layout, speed, p);
@@ -185,6 +189,18 @@
       if (r.kind === "rms") {
         return `${r.label} ${engineering(result.rms[r.index] * r.scale, r.unit)}`;
       }
+      if (r.kind === "gain") {  // u = -K x, each term in its engineering unit
+        if (!result.riccati) return `${r.label} 0 (passive)`;
+        return r.label + " " + r.terms.map((t) => {
+          const k = result.gain[t.index] * (t.mass ? p[t.mass] : 1);
+          return `${t.symbol} ${engineering(k, t.unit)}`;
+        }).join(", ");
+      }
+      if (r.kind === "riccati") {
+        if (!result.riccati) return "";
+        return `${r.label} ${result.riccati.residual.toExponential(0)} ` +
+               `(${result.riccati.newtonSteps} Newton steps)`;
+      }
       return "";
     }).join(";  ");
   }
@@ -204,7 +220,9 @@
       `</th><th>value</th><th>ratio</th></tr></thead><tbody>${rows.join("")}</tbody></table>`;
   }
 
-  function BgtPageExplorer(el, config, makeModel) {
+  function BgtPageExplorer(el, config, makePlant) {
+    const makeModel = config.design
+      ? (p) => root.RiccatiKernel.designedModel(makePlant(p), config.design, p) : makePlant;
     const params = Object.assign({}, config.defaults, config.referenceScenario, config.start);
     const live = el.querySelector(".bgt-page-live");
     const fallback = el.querySelector(".bgt-fallback");
