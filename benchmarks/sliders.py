@@ -5,9 +5,10 @@
   50 ms.
 * **Live Python explorers** (every ``explore(...)`` call of the chapters, how-sliders-work
   included): each chapter is run headless up to its explorers, which are captured; each
-  slider is then moved over its range and the whole move is timed (``update`` + drawing +
-  PNG encoding, what :meth:`Explorer.update_now` does for the widget), side by side with one
-  full ``savefig`` of the same figure. Budget: a move at most a third of the savefig.
+  slider is then moved over its range (7 values) and the whole move is timed (``update`` +
+  drawing + PNG encoding, what :meth:`Explorer.update_now` does for the widget), side by side
+  with one full ``savefig`` of the same figure. Budget, for each slider: the median move at
+  most a third of the savefig.
 
 BLAS runs on one thread (set before numpy loads), as in the kernels that run sliders.
 
@@ -17,6 +18,7 @@ BLAS runs on one thread (set before numpy loads), as in the kernels that run sli
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
 import json
 import os
@@ -71,7 +73,8 @@ def chapter_explorers(chapter: str) -> list:
             except SyntaxError:  # a cell that shows notebook JSON, say
                 continue
             try:
-                exec(code, namespace)
+                with contextlib.redirect_stdout(io.StringIO()):  # the chapter's own output
+                    exec(code, namespace)
             except Exception as error:  # report and go on: later explorers may not need it
                 print(f"{chapter}: a cell raised {type(error).__name__}: {error}")
     finally:
@@ -80,11 +83,11 @@ def chapter_explorers(chapter: str) -> list:
     return made
 
 
-def measure(ex) -> dict[str, float]:
-    """Median whole move, its update alone (the model: the chapter's code) and one full
-    savefig of the same figure, in ms."""
-    moves, updates = [], []
+def measure(ex) -> dict[str, dict[str, float]]:
+    """Per slider: the median whole move, its update alone (the model: the chapter's code)
+    and its drawing + PNG, in ms, with one full savefig of the same figure (median of 3)."""
     user_update = ex._update
+    updates: list[float] = []
 
     def timed(*args, **kwargs):
         t = time.perf_counter()
@@ -92,27 +95,33 @@ def measure(ex) -> dict[str, float]:
         updates.append(time.perf_counter() - t)
 
     ex._update = timed
+    per_slider = {}
     for p in ex.params:
         values = (list(p.options) if p.kind == "choice" else
                   list(np.linspace(p.min, p.max, MOVES_PER_SLIDER)))
+        moves = []
+        del updates[:]
         for v in values:
             v = int(round(v)) if p.kind == "int" else v
             t = time.perf_counter()
             ex.update_now(**{p.name: v})
             moves.append(time.perf_counter() - t)
+        drawing = [m - u for m, u in zip(moves, updates, strict=True)]
+        per_slider[p.name] = {"move": 1e3 * statistics.median(moves),
+                              "worst": 1e3 * max(moves),
+                              "update": 1e3 * statistics.median(updates),
+                              "draw": 1e3 * statistics.median(drawing)}
         ex.update_now(**{p.name: p.default})
-        updates.pop()
     ex._update = user_update
     saves = []
     for _ in range(3):
         t = time.perf_counter()
         ex.fig.savefig(io.BytesIO(), format="png", dpi=ex.fig.dpi)
         saves.append(time.perf_counter() - t)
-    drawing = [m - u for m, u in zip(moves, updates, strict=True)]
-    return {"move": 1e3 * statistics.median(moves), "worst": 1e3 * max(moves),
-            "update": 1e3 * statistics.median(updates), "draw": 1e3 * statistics.median(drawing),
-            "savefig": 1e3 * statistics.median(saves), "blits": ex.renderer.blits,
-            "full": ex.renderer.full_draws}
+    savefig = 1e3 * statistics.median(saves)
+    for r in per_slider.values():
+        r["savefig"] = savefig
+    return per_slider
 
 
 def live_chapters() -> list[str]:
@@ -137,21 +146,22 @@ def main(argv: list[str] | None = None) -> int:
         for name, r in page_measure().items():
             print(f"{'':23s}{name:20s} {r['median']:7.1f}ms {r['drawn']:6.1f}ms "
                   f"{r['compute']:6.1f}ms {r['target']:5.0f}ms {r['median'] / r['target']:6.2f}")
-    print(f"\nlive Python explorers: {'chapter / explorer':34s} {'move':>8s} {'worst':>8s} "
-          f"{'update':>8s} {'draw+png':>8s} {'savefig':>8s} {'ratio':>6s} (budget 0.33) "
-          f"{'draw/savefig':>12s}  blits/full draws")
+    print(f"\nlive Python explorers, each slider: {'chapter / explorer / slider':36s} "
+          f"{'move':>8s} {'worst':>8s} {'update':>8s} {'draw+png':>8s} {'savefig':>8s} "
+          f"{'ratio':>6s} (budget 0.33) {'draw/savefig':>12s}  blits/full draws")
     over = []
     for chapter in args.chapters or live_chapters():
         for k, ex in enumerate(chapter_explorers(chapter)):
-            r = measure(ex)
-            ratio = r["move"] / r["savefig"]
-            label = f"{chapter} #{k + 1} ({', '.join(p.name for p in ex.params)})"
-            verdict = "ok" if ratio <= 1 / 3 else "OVER"
-            if verdict != "ok":
-                over.append(label)
-            print(f"{'':23s}{label[:34]:34s} {r['move']:6.1f}ms {r['worst']:6.1f}ms "
-                  f"{r['update']:6.1f}ms {r['draw']:6.1f}ms {r['savefig']:6.1f}ms {ratio:6.2f}"
-                  f"  {verdict:4s} {r['draw'] / r['savefig']:12.2f}  {r['blits']}/{r['full']}")
+            for name, r in measure(ex).items():
+                ratio = r["move"] / r["savefig"]
+                label = f"{chapter} #{k + 1} {name}"
+                verdict = "ok" if ratio <= 1 / 3 else "OVER"
+                if verdict != "ok":
+                    over.append(label)
+                print(f"{'':23s}{label[:36]:36s} {r['move']:6.1f}ms {r['worst']:6.1f}ms "
+                      f"{r['update']:6.1f}ms {r['draw']:6.1f}ms {r['savefig']:6.1f}ms "
+                      f"{ratio:6.2f}  {verdict:4s} {r['draw'] / r['savefig']:12.2f}  "
+                      f"{ex.renderer.blits}/{ex.renderer.full_draws}")
     if over:
         print("over budget:", "; ".join(over))
     return 0

@@ -281,3 +281,37 @@ def test_a_changed_legend_text_shows_in_the_next_frame():
     first = ex.update_now(n=5.0)
     assert ex.update_now(n=10.0) != first
     assert ex.update_now(n=5.0) == first  # back to the same picture
+
+
+def test_the_banded_png_is_the_canvas_pixel_for_pixel_and_re_encodes_only_changed_bands():
+    import io
+    import zlib
+
+    from PIL import Image
+
+    from bondgraph_teach.views.frames import BandedPNG, _adler32_combine
+
+    rng = np.random.default_rng(3)
+    for _ in range(20):  # the checksum of the bands is the checksum of the whole
+        a, b = rng.integers(0, 256, rng.integers(0, 900)), rng.integers(0, 256, 70_000)
+        a, b = bytes(a.astype(np.uint8)), bytes(b.astype(np.uint8))
+        assert _adler32_combine(zlib.adler32(a), zlib.adler32(b), len(b)) == zlib.adler32(a + b)
+    setup, update = _oscillator()
+    ex = explore(setup, update, {"zeta": (0.0, 1.0, 0.5)}, static=False)
+    encoder = ex.renderer.encoder
+    height = ex.fig.canvas.get_width_height()[1]
+    bands = -(-height // encoder.rows)
+    for zeta in (0.1, 0.2, 0.9, 0.9):
+        before = encoder.encoded_bands
+        png = ex.update_now(zeta=zeta)
+        decoded = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+        assert np.array_equal(decoded, np.asarray(ex.fig.canvas.buffer_rgba())[..., :3])
+        changed = encoder.encoded_bands - before
+        assert changed < bands  # the rows above and below the axes are kept
+    assert changed == 0  # the same picture again: nothing re-encoded
+    # a picture of random pixels (nothing repeats): every band new, still exact
+    noise = rng.integers(0, 256, (70, 33, 4)).astype(np.uint8)
+    fresh = BandedPNG(rows=16)
+    assert np.array_equal(np.asarray(Image.open(io.BytesIO(fresh.encode(noise)))),
+                          noise[..., :3])
+    assert fresh.encoded_bands == 5

@@ -17,10 +17,8 @@ import html
 import io
 import itertools
 import math
-import struct
 import time
 import traceback
-import zlib
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
@@ -35,7 +33,7 @@ from .display import (
     image_widget,
     static_mode,
 )
-from .frames import label_width, stack_slider
+from .frames import BandedPNG, label_width, stack_slider
 from .params import (
     MAX_FRAMES,
     Param,
@@ -106,6 +104,7 @@ class BlitRenderer:
         fig.set_dpi(scale * self.display_dpi)
         self.width_px = int(round(width_in * self.display_dpi))
         self.level = level
+        self.encoder = BandedPNG(level)
         self.palette = palette  # static frames: 64 colours, a third of the bytes
         self.animated: list[Any] = []
         self.background = None
@@ -174,8 +173,8 @@ class BlitRenderer:
         return self.png()
 
     def png(self) -> bytes:
-        """The canvas's pixels as an RGB PNG: rows unfiltered, zlib at ``level`` (PIL's
-        encoder, with its adaptive filters, took 3x longer on a 1800 x 820 figure)."""
+        """The canvas's pixels as an RGB PNG of low compression (see :class:`BandedPNG`);
+        static frames as a 64-colour PNG."""
         import numpy as np
 
         rgba = np.asarray(self.fig.canvas.buffer_rgba())
@@ -186,17 +185,7 @@ class BlitRenderer:
             Image.fromarray(rgba[..., :3]).quantize(64, Image.Quantize.FASTOCTREE).save(
                 buffer, format="png", compress_level=self.level)
             return buffer.getvalue()
-        height, width = rgba.shape[:2]
-        raw = np.zeros((height, 3 * width + 1), np.uint8)  # filter byte 0 on each row
-        raw[:, 1:] = rgba[..., :3].reshape(height, -1)
-
-        def chunk(kind: bytes, data: bytes) -> bytes:
-            return (struct.pack(">I", len(data)) + kind + data
-                    + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
-
-        header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
-        return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
-                + chunk(b"IDAT", zlib.compress(raw.tobytes(), self.level)) + chunk(b"IEND", b""))
+        return self.encoder.encode(rgba)
 
 
 class Explorer:

@@ -1,11 +1,14 @@
 """Static frames behind linked sliders: :func:`image_stack`, pre-rendered PNGs in a
 ``Stack`` whose ``selected_index`` a slider (and a Play button) drives through ``jslink``, so
-it works in the built book with no kernel.
+it works in the built book with no kernel; and :class:`BandedPNG`, the PNG encoder of the
+live explorers' frames, which re-encodes only the bands of rows a move changed.
 """
 
 from __future__ import annotations
 
 import html
+import struct
+import zlib
 from collections.abc import Sequence
 from typing import Any
 
@@ -105,3 +108,73 @@ def image_stack(
     children.append(images)
     return FrameStack(children, links, pngs[start], f"{description} {labels[start]}")
 
+
+def _adler32_combine(first: int, second: int, second_length: int) -> int:
+    """The Adler-32 of two byte strings one after the other, from theirs (zlib's own
+    ``adler32_combine``, which Python's zlib does not expose)."""
+    base = 65521
+    n = second_length % base
+    low = ((first & 0xFFFF) + (second & 0xFFFF) - 1) % base
+    high = ((first >> 16) + (second >> 16) + n * ((first & 0xFFFF) - 1)) % base
+    return low | high << 16
+
+
+class BandedPNG:
+    """An RGB PNG encoder for frames that change in part: bands of ``rows`` rows are
+    deflated each on its own (raw deflate closed by a sync flush: the bands' bytes follow one
+    another in one zlib stream), and a band whose pixels are as in the last frame keeps its
+    bytes. Rows unfiltered, zlib at ``level`` (PIL's adaptive filters took 3x longer).
+
+    >>> import numpy as np, io
+    >>> from PIL import Image
+    >>> pixels = np.full((70, 5, 4), 255, np.uint8); enc = BandedPNG(rows=32)
+    >>> first = enc.encode(pixels); pixels[40, 2, :3] = (10, 20, 30)
+    >>> again = enc.encode(pixels); enc.encoded_bands    # 3 bands, then only the changed one
+    4
+    >>> np.asarray(Image.open(io.BytesIO(again)))[40, 2].tolist()
+    [10, 20, 30]
+    """
+
+    def __init__(self, level: int = 1, rows: int = 32) -> None:
+        self.level, self.rows = level, rows
+        self.encoded_bands = 0
+        self._last: Any = None  # the RGBA pixels of the last frame
+        self._bands: list[tuple[bytes, int, int]] = []  # deflated bytes, Adler-32, length
+
+    def _deflate(self, pixels: Any) -> tuple[bytes, int, int]:
+        import numpy as np
+
+        height, width = pixels.shape[:2]
+        raw = np.empty((height, 3 * width + 1), np.uint8)
+        raw[:, 0] = 0  # filter byte 0 (none) on each row
+        raw[:, 1:].reshape(height, width, 3)[...] = pixels[..., :3]
+        packer = zlib.compressobj(self.level, zlib.DEFLATED, -15)
+        self.encoded_bands += 1
+        return (packer.compress(raw) + packer.flush(zlib.Z_SYNC_FLUSH), zlib.adler32(raw),
+                raw.size)
+
+    def encode(self, rgba: Any) -> bytes:
+        """The PNG of ``rgba`` (height x width x 4 uint8; the alpha channel is dropped)."""
+        import numpy as np
+
+        height, width = rgba.shape[:2]
+        if self._last is None or self._last.shape != rgba.shape:
+            self._last, self._bands = np.empty_like(rgba), []
+        checksum = 1
+        for k, top in enumerate(range(0, height, self.rows)):
+            now, before = rgba[top:top + self.rows], self._last[top:top + self.rows]
+            if k == len(self._bands):
+                self._bands.append(self._deflate(now))
+                before[...] = now
+            elif not np.array_equal(now, before):
+                self._bands[k] = self._deflate(now)
+                before[...] = now
+            checksum = _adler32_combine(checksum, *self._bands[k][1:])
+        # an empty final fixed-Huffman block closes the stream after the bands' sync flushes
+        stream = (b"\x78\x01" + b"".join(band[0] for band in self._bands) + b"\x03\x00"
+                  + struct.pack(">I", checksum))
+        header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+        return b"\x89PNG\r\n\x1a\n" + b"".join(
+            struct.pack(">I", len(data)) + kind + data
+            + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+            for kind, data in ((b"IHDR", header), (b"IDAT", stream), (b"IEND", b"")))
