@@ -106,3 +106,55 @@ def test_yaw_control_gives_the_nonlinear_car_a_steady_turn_at_the_limit():
     assert np.degrees(np.abs(closed["beta"]).max()) < 3.0
     assert np.degrees(np.std(closed["beta"][late])) < 0.05
     assert np.abs(closed["a_y"]).max() < 0.81 * 9.81
+
+
+def _drive_by_hand(car, steer, duration, dt, controller=None, **over):
+    """The closed loop written out with NumPy arrays: the equations' NumPy functions, the
+    driver's steer held over each step, classical Runge-Kutta on the momenta and the
+    ground-plane position (the loop drive() ran before it used plain floats)."""
+    c = car.compiled()
+    values = car.parameters(**over)
+    p = [values[k] for k in c.parameter_names]
+    m, iz, u = values["m"], values["Iz"], values["u"]
+
+    def f(x, d):
+        dp = c.rhs(0.0, x[:2], [d], p)
+        v, r = x[0] / m, x[1] / iz
+        return np.array([dp[0], dp[1], u * np.cos(x[4]) - v * np.sin(x[4]),
+                         u * np.sin(x[4]) + v * np.cos(x[4]), r])
+
+    n = int(round(duration / dt))
+    X, deltas = np.zeros((n + 1, 5)), []
+    for k in range(n):
+        x, d = X[k], steer(k * dt)
+        if controller is not None:
+            d = controller(d, dict(zip(c.output_names, c.outputs(0.0, x[:2], [d], p),
+                                       strict=True)))
+        deltas.append(d)
+        k1 = f(x, d)
+        k2 = f(x + dt / 2 * k1, d)
+        k3 = f(x + dt / 2 * k2, d)
+        k4 = f(x + dt * k3, d)
+        X[k + 1] = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return X, np.array(deltas + deltas[-1:])
+
+
+@pytest.mark.parametrize("gain", [None, 0.3])
+def test_drive_equals_the_closed_loop_written_by_hand_at_the_limit(gain):
+    car = single_track("magic")
+    over = {**rearward_cg(car, car.defaults["b"] - car.defaults["a"]), "u": 20.0}
+    st = step_steer(np.radians(4.5), 0.5, 0.1)
+    controller = None if gain is None else yaw_rate_controller(car, gain, u=20.0)
+    run = drive(car, lambda t, *_: float(st(t)), 3.0, dt=0.01, controller=controller,
+                **over)
+    X, deltas = _drive_by_hand(car, lambda t: float(st(t)), 3.0, 0.01, controller, **over)
+    got = np.column_stack([run["p_v"], run["p_r"], run.path.X, run.path.Y, run.path.psi])
+    assert np.degrees(np.abs(run["beta"]).max()) > (10.0 if gain is None else 1.0)
+    np.testing.assert_allclose(got, X, rtol=1e-12, atol=1e-12 * np.abs(X).max())
+    np.testing.assert_allclose(run.delta, deltas, rtol=1e-12, atol=1e-15)
+    # the outputs, computed for all samples at once, are those of each sample alone
+    c, values = car.compiled(), car.parameters(**over)
+    p = [values[k] for k in c.parameter_names]
+    for k in (0, 57, 300):
+        one = c.outputs(0.0, X[k, :2], [deltas[k]], p)
+        assert [run[n][k] for n in c.output_names] == pytest.approx(one, rel=1e-12, abs=1e-15)

@@ -74,6 +74,11 @@ def test_steering_inputs():
     np.testing.assert_allclose(step(np.array([0.0, 1.0, 1.25, 1.5, 9.0])),
                                [0, 0, 0.015, 0.03, 0.03])
     assert float(H.step_steer(0.02, ramp=0.0)(0.0)) == 0.02
+    # one sample at a time (a simulation step) is the array's own value, bit for bit
+    grid = np.linspace(0.0, 2.0, 81)
+    for ramp in (0.5, 0.0):
+        steer = H.step_steer(0.03, t_start=1.0, ramp=ramp)
+        assert [steer(s) for s in grid.tolist()] == steer(grid).tolist()
     sine = H.sine_steer(0.02, 0.25, t_start=1.0, cycles=1)
     np.testing.assert_allclose(sine(np.array([0.5, 2.0, 4.0, 5.5])), [0, 0.02, -0.02, 0],
                                atol=1e-15)

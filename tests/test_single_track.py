@@ -312,3 +312,57 @@ def test_force_driven_graph_is_the_three_degree_of_freedom_newton_model():
     assert eq.energy_balance().holds
     with pytest.raises(ParameterError, match="drive"):
         single_track_graph(drive="torque")
+
+
+# simulate() evaluates the equations as plain ``math`` code where that agrees with NumPy
+# at the start; these hold the fast path against the NumPy one it replaced.
+def _numpy_only(compiled):
+    import dataclasses
+
+    return dataclasses.replace(compiled, scalar_rhs=None, scalar_jacobian=None,
+                               scalar_outputs=None)
+
+
+def test_simulate_with_math_code_equals_simulate_with_numpy_at_the_limit(magic):
+    from bondgraph_teach.analysis.simulation import simulate
+
+    compiled = magic.compiled()
+    assert compiled.scalar_rhs is not None and compiled.scalar_jacobian is not None
+    values = magic.parameters(u=20.0)
+    params = {k: v for k, v in values.items() if k in compiled.parameter_names}
+    t = np.linspace(0.0, 3.0, 121)
+
+    def steer(s):
+        return math.radians(6.0) * min(max((s - 0.3) / 0.1, 0.0), 1.0)
+
+    fast = simulate(compiled, params, (0.0, 3.0), inputs={"delta": steer}, t_eval=t,
+                    max_step=0.02)
+    slow = simulate(_numpy_only(compiled), params, (0.0, 3.0), inputs={"delta": steer},
+                    t_eval=t, max_step=0.02)
+    assert np.abs(fast["a_y"]).max() > 0.6 * 9.81  # well into the tyres' saturation
+    np.testing.assert_allclose(fast.x, slow.x, rtol=1e-9, atol=1e-9 * np.abs(slow.x).max())
+    np.testing.assert_allclose(fast.y, slow.y, rtol=1e-9, atol=1e-9 * np.abs(slow.y).max())
+
+
+def test_simulate_of_a_hardening_spring_is_the_numpy_path_and_a_domain_error_falls_back():
+    from types import SimpleNamespace
+
+    from bondgraph_teach.analysis.simulation import SimulationError, compile_equations, simulate
+
+    p, q, m, k, k3 = sp.symbols("p q m k k_3", real=True)
+    duffing = compile_equations(SimpleNamespace(  # the elements chapter's free motion
+        states=[p, q], inputs=[], parameters=[m, k, k3],
+        rhs=sp.Matrix([-k * q - k3 * q**3, p / m]), outputs={}))
+    args = ({"m": 300.0, "k": 16000.0, "k_3": 3.0e6}, (0.0, 2.5))
+    t = np.linspace(0.0, 2.5, 500)
+    fast = simulate(duffing, *args, x0={"q": 0.125}, t_eval=t)
+    slow = simulate(_numpy_only(duffing), *args, x0={"q": 0.125}, t_eval=t)
+    np.testing.assert_allclose(fast["q"], slow["q"], rtol=0, atol=1e-10)
+    # energy m v^2/2 + k q^2/2 + k3 q^4/4 is kept (undamped) to the tolerance
+    energy = fast["p"] ** 2 / 600.0 + 8000.0 * fast["q"] ** 2 + 0.75e6 * fast["q"] ** 4
+    assert np.ptp(energy) < 1e-6 * energy[0]
+    # sqrt of a negative state: math raises, NumPy gives NaN, and simulate says where
+    root = compile_equations(SimpleNamespace(states=[q], inputs=[], parameters=[],
+                                             rhs=sp.Matrix([-sp.sqrt(q)]), outputs={}))
+    with pytest.raises(SimulationError, match="non-finite"):
+        simulate(root, {}, (0.0, 5.0), x0={"q": 1.0})

@@ -21,6 +21,7 @@ itself, so a stiff tyre next to a soft suspension is no trouble.
 
 from __future__ import annotations
 
+import math
 import numbers
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -63,7 +64,11 @@ class CompiledEquations:
     """NumPy functions ``rhs(t, x, u, p)``, ``jacobian(t, x, u, p)`` and ``outputs(...)``.
 
     ``u`` holds the inputs followed by the input rates (``dv_r``) the equations use;
-    ``p`` the parameters in ``parameter_names`` order.
+    ``p`` the parameters in ``parameter_names`` order. The ``scalar_*`` functions are the
+    same expressions printed as plain ``math`` code, for one sample of Python floats: a
+    few times faster per call than NumPy on scalars, but ``math`` raises where NumPy
+    returns inf or NaN, so a caller falls back on the NumPy function then (``simulate``
+    does).
     """
 
     states: tuple[str, ...]
@@ -74,6 +79,9 @@ class CompiledEquations:
     rhs: Callable
     jacobian: Callable
     outputs: Callable | None
+    scalar_rhs: Callable | None = None
+    scalar_jacobian: Callable | None = None
+    scalar_outputs: Callable | None = None
 
     def __repr__(self) -> str:
         return (
@@ -110,9 +118,11 @@ def compile_equations(eq: Any) -> CompiledEquations:
     rates = [r for r in declared_rates if r in free]
     parameters = _parameter_symbols(eq.parameters, free, [*states, *inputs, *rates, time])
     args = (time, states, [*inputs, *rates], parameters)
-    out_fn = None
+    out_fn = scalar_out = None
     if outputs:
         out_fn = sp.lambdify(args, exprs[len(states):], modules="numpy", cse=True)
+        scalar_out = _scalar_function(args, exprs[len(states):])
+    jacobian = rhs.jacobian(states).tolist()
     return CompiledEquations(
         states=tuple(s.name for s in states),
         inputs=tuple(u.name for u in inputs),
@@ -120,9 +130,20 @@ def compile_equations(eq: Any) -> CompiledEquations:
         parameter_names=tuple(p.name for p in parameters),
         output_names=tuple(str(name) for name in outputs),
         rhs=sp.lambdify(args, list(rhs), modules="numpy", cse=True),
-        jacobian=sp.lambdify(args, rhs.jacobian(states).tolist(), modules="numpy", cse=True),
+        jacobian=sp.lambdify(args, jacobian, modules="numpy", cse=True),
         outputs=out_fn,
+        scalar_rhs=_scalar_function(args, list(rhs)),
+        scalar_jacobian=_scalar_function(args, jacobian),
+        scalar_outputs=scalar_out,
     )
+
+
+def _scalar_function(args: tuple, exprs: list) -> Callable | None:
+    """``exprs`` as plain ``math`` code (None if SymPy cannot print them so)."""
+    try:
+        return sp.lambdify(args, exprs, modules="math", cse=True)
+    except (NameError, TypeError, ValueError, NotImplementedError):
+        return None
 
 
 def _output_expression(name: str, value: Any, known: dict[str, sp.Symbol]) -> sp.Expr:
@@ -279,8 +300,13 @@ def simulate(
     def input_values(t: float) -> list[float]:
         return [float(f(t)) for f in functions]
 
+    fast = _ScalarPath(model, t0, x_start, input_values(t0), p)
+
     def fun(t: float, x: np.ndarray) -> np.ndarray:
         reached[0] = t
+        rates = fast.rhs(t, x, input_values(t))  # finite, or None
+        if rates is not None:
+            return rates
         with np.errstate(all="ignore"):
             rates = np.asarray(model.rhs(t, x, input_values(t), p), dtype=float)
         if not np.all(np.isfinite(rates)):
@@ -289,7 +315,10 @@ def simulate(
         return rates
 
     def jac(t: float, x: np.ndarray) -> np.ndarray:
-        return np.asarray(model.jacobian(t, x, input_values(t), p), dtype=float)
+        matrix = fast.jacobian(t, x, input_values(t))
+        if matrix is None:
+            matrix = np.asarray(model.jacobian(t, x, input_values(t), p), dtype=float)
+        return matrix
 
     try:
         _check_start(model, fun, t0, x_start)
@@ -329,6 +358,51 @@ def simulate(
         success=bool(sol.success), message=str(sol.message), nfev=int(sol.nfev),
         njev=int(getattr(sol, "njev", 0) or 0), method=method,
     )
+
+
+class _ScalarPath:
+    """The ``math`` versions of the right-hand side and Jacobian for one simulation, used
+    only if they agree with the NumPy ones at the start (to 1e-12 relative); a sample where
+    they raise (a domain error, an overflow) or give a non-finite rate answers None, and
+    the caller evaluates the NumPy function there instead."""
+
+    def __init__(self, model: CompiledEquations, t0: float, x0: np.ndarray, u0: list,
+                 p: list) -> None:
+        self.p = p
+        self._rhs = self._agreeing(model.scalar_rhs, model.rhs, t0, x0, u0)
+        self._jac = self._agreeing(model.scalar_jacobian, model.jacobian, t0, x0, u0)
+
+    def _agreeing(self, scalar: Callable | None, vectorised: Callable, t0: float,
+                  x0: np.ndarray, u0: list) -> Callable | None:
+        if scalar is None:
+            return None
+        try:
+            fast = np.asarray(scalar(t0, x0.tolist(), u0, self.p), dtype=float)
+            with np.errstate(all="ignore"):
+                slow = np.asarray(vectorised(t0, x0, u0, self.p), dtype=float)
+        except Exception:  # noqa: BLE001 - any failure: the NumPy path decides
+            return None
+        same = fast.shape == slow.shape and np.allclose(fast, slow, rtol=1e-12, atol=0.0)
+        return scalar if same else None
+
+    def rhs(self, t: float, x: np.ndarray, u: list) -> np.ndarray | None:
+        if self._rhs is None:
+            return None
+        try:
+            rates = self._rhs(t, x.tolist(), u, self.p)
+        except (ArithmeticError, ValueError):
+            return None
+        if not all(map(math.isfinite, rates)):
+            return None
+        return np.array(rates, dtype=float)
+
+    def jacobian(self, t: float, x: np.ndarray, u: list) -> np.ndarray | None:
+        if self._jac is None:
+            return None
+        try:
+            return np.array(self._jac(t, x.tolist(), u, self.p), dtype=float)
+        except (ArithmeticError, ValueError):
+            return None
 
 
 class _NonFinite(Exception):

@@ -156,36 +156,74 @@ def drive(model: SingleTrackModel, driver: Callable, duration: float, *, dt: flo
     m, iz, u = values["m"], values["Iz"], values["u"]
     steps = int(round(duration / dt))
     t = np.arange(steps + 1) * dt
-    X = np.zeros((steps + 1, 5))
-    X[0, 3] = y0
-    delta, delta_driver = np.zeros(steps + 1), np.zeros(steps + 1)
-    names = list(compiled.output_names)
+    momenta, outputs = _scalar_laws(compiled, p)
 
-    def rates(state: np.ndarray, steer: float) -> np.ndarray:
+    def rates(state: list[float], steer: float) -> list[float]:
         pv, pr, _, _, psi = state
-        dp = compiled.rhs(0.0, state[:2], [steer], p)
+        dpv, dpr = momenta(pv, pr, steer)
         v, r = pv / m, pr / iz
-        return np.array([dp[0], dp[1], u * math.cos(psi) - v * math.sin(psi),
-                         u * math.sin(psi) + v * math.cos(psi), r])
+        cos, sin = math.cos(psi), math.sin(psi)
+        return [dpv, dpr, u * cos - v * sin, u * sin + v * cos, r]
 
-    for k in range(steps):
-        x = X[k]
-        delta_driver[k] = driver(t[k], x[2], x[3], x[4])
-        steer = delta_driver[k]
+    # plain floats, not arrays of five: the same arithmetic in the same order as
+    # x + dt / 2 * k1 on arrays, without NumPy's per-operation cost on tiny arrays
+    half, sixth = dt / 2, dt / 6
+    x = [0.0, 0.0, 0.0, float(y0), 0.0]
+    rows, delta, delta_driver = [x], [], []
+    for tk in t[:-1].tolist():
+        d_driver = float(driver(tk, x[2], x[3], x[4]))
+        steer = d_driver
         if controller is not None:
-            y = compiled.outputs(0.0, x[:2], [steer], p)
-            steer = controller(delta_driver[k], dict(zip(names, y, strict=True)))
-        delta[k] = steer
+            steer = float(controller(d_driver, outputs(x[0], x[1], steer)))
+        delta_driver.append(d_driver)
+        delta.append(steer)
         k1 = rates(x, steer)
-        k2 = rates(x + dt / 2 * k1, steer)
-        k3 = rates(x + dt / 2 * k2, steer)
-        k4 = rates(x + dt * k3, steer)
-        X[k + 1] = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    delta[-1], delta_driver[-1] = delta[-2], delta_driver[-2]
-    Y = np.array([compiled.outputs(0.0, x[:2], [d], p) for x, d in zip(X, delta, strict=True)])
-    signals = {n: Y[:, j] for j, n in enumerate(names)}
+        k2 = rates([a + half * b for a, b in zip(x, k1, strict=True)], steer)
+        k3 = rates([a + half * b for a, b in zip(x, k2, strict=True)], steer)
+        k4 = rates([a + dt * b for a, b in zip(x, k3, strict=True)], steer)
+        x = [a + sixth * (b + 2 * c + 2 * d + e)
+             for a, b, c, d, e in zip(x, k1, k2, k3, k4, strict=True)]
+        rows.append(x)
+    X = np.array(rows)
+    delta_a = np.array(delta + delta[-1:]) if delta else np.zeros(1)
+    driver_a = np.array(delta_driver + delta_driver[-1:]) if delta else np.zeros(1)
+    with np.errstate(all="ignore"):
+        Y = compiled.outputs(0.0, [X[:, 0], X[:, 1]], [delta_a], p)  # every sample at once
+    signals = {n: np.broadcast_to(np.asarray(y, float), t.shape).copy()
+               for n, y in zip(compiled.output_names, Y, strict=True)}
     signals.update(p_v=X[:, 0], p_r=X[:, 1])
-    return Drive(Path(t, X[:, 2], X[:, 3], X[:, 4]), delta, delta_driver, signals)
+    return Drive(Path(t, X[:, 2], X[:, 3], X[:, 4]), delta_a, driver_a, signals)
+
+
+def _scalar_laws(compiled, p: list[float]) -> tuple[Callable, Callable]:
+    """``momenta(p_v, p_r, delta) -> (dp_v, dp_r)`` and ``outputs(p_v, p_r, delta) -> dict``
+    for one sample: the compiled equations' plain-``math`` functions where they evaluate,
+    the NumPy ones where ``math`` raises (an overflow, a domain error)."""
+    names = compiled.output_names
+    fast_rhs, fast_out = compiled.scalar_rhs, compiled.scalar_outputs
+
+    def momenta(pv: float, pr: float, steer: float) -> list[float]:
+        if fast_rhs is not None:
+            try:
+                return fast_rhs(0.0, (pv, pr), (steer,), p)
+            except (ArithmeticError, ValueError):
+                pass
+        with np.errstate(all="ignore"):
+            return [float(r) for r in compiled.rhs(0.0, np.array([pv, pr]), [steer], p)]
+
+    def outputs(pv: float, pr: float, steer: float) -> dict[str, float]:
+        values = None
+        if fast_out is not None:
+            try:
+                values = fast_out(0.0, (pv, pr), (steer,), p)
+            except (ArithmeticError, ValueError):
+                values = None
+        if values is None:
+            with np.errstate(all="ignore"):
+                values = compiled.outputs(0.0, np.array([pv, pr]), [steer], p)
+        return dict(zip(names, values, strict=True))
+
+    return momenta, outputs
 
 
 def double_lane_change(model: SingleTrackModel | None = None, speed: float = 20.0,

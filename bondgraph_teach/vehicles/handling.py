@@ -150,6 +150,10 @@ def step_steer(amplitude: float, t_start: float = 0.0, ramp: float = 0.1) -> Cal
         raise ParameterError(f"ramp must not be negative, got {ramp:g} s")
 
     def delta(t):
+        if isinstance(t, float | int):  # one sample (a simulation step): plain floats
+            if ramp == 0:
+                return amplitude * float(t >= t_start)
+            return amplitude * min(max((t - t_start) / ramp, 0.0), 1.0)
         t = np.asarray(t, dtype=float)
         if ramp == 0:
             return amplitude * (t >= t_start)

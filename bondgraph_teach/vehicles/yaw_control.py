@@ -60,6 +60,6 @@ def yaw_rate_controller(model: SingleTrackModel, gain: float, *, mu: float | Non
     r_max = mu * GRAVITY / values["u"]
 
     def control(delta_driver: float, signals: dict) -> float:
-        r_ref = float(np.clip(g_ref * delta_driver, -r_max, r_max))
+        r_ref = min(max(g_ref * delta_driver, -r_max), r_max)
         return delta_driver + gain * (r_ref - signals["r"])
     return control
