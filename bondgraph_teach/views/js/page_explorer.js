@@ -68,6 +68,18 @@
     return rows;
   }
 
+  /* The modes table: rebuilt when its rows change in number, otherwise only its text. */
+  function modesUpdate(box, modes) {
+    const rows = modeRows(modes), trs = box.querySelectorAll("tbody tr");
+    if (trs.length !== rows.length) { box.innerHTML = modesHtml(modes); return; }
+    rows.forEach(([kind, f, zeta], k) => {
+      const cells = trs[k].children;
+      const text = [kind, f === null ? "\u2014" : `${f.toFixed(2)} Hz`,
+                    zeta === null ? "\u2014" : zeta.toFixed(3)];
+      text.forEach((t, j) => { if (cells[j].textContent !== t) cells[j].textContent = t; });
+    });
+  }
+
   function modesHtml(modes) {
     const body = modeRows(modes).map(([kind, f, zeta]) => `<tr><td>${kind}</td><td>` +
       (f === null ? "&mdash;" : `${f.toFixed(2)} Hz`) + "</td><td>" +
@@ -220,6 +232,22 @@
       `</th><th>value</th><th>ratio</th></tr></thead><tbody>${rows.join("")}</tbody></table>`;
   }
 
+  /* The RMS table: built once, then only its bars and numbers change. */
+  function rmsUpdate(box, panel, values, reference) {
+    const rows = box.querySelectorAll("tbody tr");
+    if (rows.length !== panel.labels.length) {
+      box.innerHTML = rmsHtml(panel, values, reference);
+      return;
+    }
+    panel.labels.forEach((label, k) => {
+      const ratio = values[k] / reference[k];
+      const cells = rows[k].children;
+      cells[1].firstChild.style.width = `${(Math.min(ratio / panel.ratioMax, 1) * 100).toFixed(1)}%`;
+      cells[2].textContent = engineering(values[k] * panel.scales[k], panel.units[k]);
+      cells[3].textContent = `\u00d7${ratio.toFixed(2)}`;
+    });
+  }
+
   function BgtPageExplorer(el, config, makePlant) {
     const makeModel = config.design
       ? (p) => root.RiccatiKernel.designedModel(makePlant(p), config.design, p) : makePlant;
@@ -274,19 +302,21 @@
     function update() {
       const started = root.performance.now();
       const result = evaluate(config, makeModel, params);
-      modesBox.innerHTML = modesHtml(result.modes);
-      readoutBox.textContent = readoutText(config, params, result);
+      // the charts first: uPlot reads the layout, which is still clean before the text and
+      // tables below change it (measured: about 1 ms less per move than the other order)
       config.panels.forEach((panel, k) => {
-        if (panel.kind === "rms") {
-          charts[k].box.innerHTML = rmsHtml(panel, result.rms, reference.rms);
-          return;
-        }
+        if (panel.kind === "rms") return;
         const data = [panel.x];
         result.panels[k].forEach((curve, j) => {
           data.push(curve);
           if (panel.reference[j]) data.push(reference.panels[k][j]);
         });
         charts[k].plot.setData(data);
+      });
+      modesUpdate(modesBox, result.modes);
+      readoutBox.textContent = readoutText(config, params, result);
+      config.panels.forEach((panel, k) => {
+        if (panel.kind === "rms") rmsUpdate(charts[k].box, panel, result.rms, reference.rms);
       });
       el.bgtUpdates = (el.bgtUpdates || 0) + 1;
       el.bgtLastComputeMs = root.performance.now() - started;
