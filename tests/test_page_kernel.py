@@ -227,3 +227,101 @@ def test_mean_squares_on_an_iso_road_agree_with_ride_rms():
                 continue
             assert not isinstance(js, str), (name, correlation, n_min, output, js)
             assert abs(js - value) <= RTOL * value, (name, correlation, n_min, output, js, value)
+
+
+RICCATI_RUNNER = Path(__file__).parent / "js" / "run_riccati.js"
+
+
+def _lqr_cases(count: int, rng: np.random.Generator):
+    """The LQR page's problem: weights log-uniform over its slider ranges, plant parameters
+    scaled by 0.5 to 2, and what the package designs for them (python-control)."""
+    from bondgraph_teach.vehicles.control import closed_loop, lqr, lqr_gain, lqr_problem
+    from bondgraph_teach.views.control_page_figures import FORCE_WEIGHT, lqr_page
+
+    figure = lqr_page()
+    ranges = {s["name"]: (s["lo"], s["hi"]) for s in figure.config["sliders"]}
+    plant = bgt.vehicles.quarter_car_2dof(active=True)
+    eq = plant.equations()
+    code = model_javascript(eq)
+    used = {p.name for p in eq.parameters}
+    cases, expected = [], []
+    for draw in _draws(plant, count, rng):
+        params = {k: v for k, v in draw.items() if k in used}
+        w = {k: float(np.exp(rng.uniform(*np.log(ranges[k])))) for k in ("w_susp", "w_tyre")}
+        params.update(w, lqr_on=1.0)
+        weights = {"a_body": 1.0, "susp": w["w_susp"], "tyre": w["w_tyre"]}
+        lm = plant.linear(**{k: params[k] for k in used})
+        problem = lqr_problem(lm, weights, FORCE_WEIGHT)
+        closed = closed_loop(plant, lqr(weights, FORCE_WEIGHT)).linear(
+            **{k: params[k] for k in used})
+        speed = float(rng.uniform(5.0, 40.0))
+        intensity = bgt.roads.white_velocity_intensity("C", speed)
+        rows = [closed.outputs.index(o) for o in ("a_body", "susp", "tyre")]
+        cases.append({"code": code, "params": params, "design": figure.config["design"],
+                      "W": [intensity], "rows": rows})
+        expected.append((problem, lqr_gain(problem), closed, intensity))
+    return cases, expected
+
+
+@pytest.fixture(scope="module")
+def lqr_results():
+    cases, expected = _lqr_cases(12, np.random.default_rng(2631))
+    done = subprocess.run([NODE, str(RICCATI_RUNNER)], input=json.dumps(cases),
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout), expected
+
+
+def test_the_page_lqr_gain_is_the_packages(lqr_results):
+    answers, expected = lqr_results
+    for got, (_, K, _, _) in zip(answers, expected, strict=True):
+        assert _relative(np.array(got["K"]), K.ravel()) < RTOL, (got["K"], K)
+
+
+def test_the_page_riccati_solution_solves_the_riccati_equation(lqr_results):
+    import scipy.linalg as sla
+
+    answers, expected = lqr_results
+    for got, (pb, _, _, _) in zip(answers, expected, strict=True):
+        P = np.array(got["P"])
+        # the residual, computed here independently of the page
+        L = P @ pb.B + pb.N
+        residual = pb.A.T @ P + P @ pb.A - L @ np.linalg.solve(pb.R, L.T) + pb.Q
+        scale = 2 * np.linalg.norm(pb.A.T @ P) + np.linalg.norm(pb.Q)
+        assert np.linalg.norm(residual) < 1e-12 * scale and got["residual"] < 1e-13
+        assert np.all(np.linalg.eigvalsh(0.5 * (P + P.T)) > 0)  # the stabilising solution
+        S = sla.solve_continuous_are(pb.A, pb.B, pb.Q, pb.R, s=pb.N)
+        assert _relative(P, S) < 1e-8
+        assert got["start"] == "hamiltonian" and got["steps"] <= 4
+
+
+def test_the_page_closed_loop_has_the_packages_eigenvalues_and_rms(lqr_results):
+    answers, expected = lqr_results
+    for got, (_, _, closed, intensity) in zip(answers, expected, strict=True):
+        js = np.array(got["eig_re"]) + 1j * np.array(got["eig_im"])
+        lam = closed.eigenvalues()
+        assert np.all(lam.real < 0)
+        error = max(np.abs(js - x).min() / abs(x) for x in lam)
+        assert len(js) == len(lam) and error < RTOL, error
+        ms = closed.mean_square_response(intensity, outputs=["a_body", "susp", "tyre"])
+        np.testing.assert_allclose(got["ms"], [ms.values[k] for k in ("a_body", "susp", "tyre")],
+                                   rtol=RTOL)
+
+
+def test_the_page_lqr_switched_off_is_the_passive_car():
+    from bondgraph_teach.views.control_page_figures import lqr_page
+
+    figure = lqr_page()
+    plant = bgt.vehicles.quarter_car_2dof(active=True)
+    eq = plant.equations()
+    params = {p.name: plant.defaults[p.name] for p in eq.parameters}
+    params.update(w_susp=1e3, w_tyre=1e4, lqr_on=0.0)
+    case = {"code": model_javascript(eq), "params": params, "design": figure.config["design"],
+            "W": [1.0], "rows": [0]}
+    done = subprocess.run([NODE, str(RICCATI_RUNNER)], input=json.dumps([case]),
+                          capture_output=True, text=True, timeout=60)
+    got = json.loads(done.stdout)[0]
+    assert got["K"] == [0.0, 0.0, 0.0, 0.0]
+    passive = bgt.vehicles.quarter_car_2dof().linear().eigenvalues()
+    js = np.array(got["eig_re"]) + 1j * np.array(got["eig_im"])
+    assert max(np.abs(js - x).min() / abs(x) for x in passive) < RTOL
