@@ -181,24 +181,24 @@ def _compare(page_result, python_result):
 @needs_browser
 @pytest.mark.parametrize("name", ["quarter_car_1dof", "quarter_car_2dof", "pitch_plane_4dof",
                                   "half_car_roll_4dof", "full_car_7dof", "random_road",
-                                  "skyhook"])
+                                  "skyhook", "lqr"])
 def test_each_chapter_figure_moves_and_computes_what_the_package_computes(browser, name,
                                                                          tmp_path):
     from bondgraph_teach.vehicles.control import hooked_quarter_car
-    from bondgraph_teach.views.control_page_figures import skyhook_page
+    from bondgraph_teach.views.control_page_figures import lqr_page, lqr_weights_car, skyhook_page
     from bondgraph_teach.views.page_figure import _numeric_model
     from bondgraph_teach.views.ride_figures import evaluate
     from bondgraph_teach.views.ride_page_figures import PAGE_EXPLORERS
 
-    figure = skyhook_page() if name == "skyhook" else PAGE_EXPLORERS[name]()
+    figure = {"skyhook": skyhook_page, "lqr": lqr_page}.get(name, PAGE_EXPLORERS.get(name))()
     path = tmp_path / "page.html"
     path.write_text(f"<!doctype html><html><head><meta charset='utf-8'>{AMD}</head><body>"
                     f"{figure._repr_html_()}</body></html>")
     context, page, errors, requests = _open(browser, path)
     assert not errors and not requests
     model = (bgt.vehicles.quarter_car_2dof() if name == "random_road"
-             else hooked_quarter_car() if name == "skyhook" else getattr(bgt.vehicles, name)())
-    eq = model.equations()
+             else hooked_quarter_car() if name == "skyhook"
+             else lqr_weights_car(lqr_on=0.0) if name == "lqr" else getattr(bgt.vehicles, name)())
     sliders = page.query_selector_all("input[type=range]")
     assert len(sliders) == len(figure.config["sliders"])
     for slider in sliders:
@@ -221,7 +221,16 @@ def test_each_chapter_figure_moves_and_computes_what_the_package_computes(browse
                              if s["scale"] == "log" else s["lo"] + (s["hi"] - s["lo"]) / s["steps"])
     scenario = {k: values.pop(k) for k in ("speed", "road_class") if k in values}
     params = {**figure.config["defaults"], **figure.config["start"], **values}
-    lm = _numeric_model(eq, figure.config["integrals"], params)
+    if name == "lqr":  # the package designs with python-control, the page by itself
+        lm = model.linear(**params)
+        np.testing.assert_allclose(state["gain"], model.gain(**params).ravel(), rtol=1e-9)
+        assert state["riccati"]["residual"] < 1e-13
+        modes = page.inner_text(".bgt-modes")
+        for f, zeta in zip(lm.natural_frequencies(), lm.damping_ratios(), strict=True):
+            assert f"{f:.2f} Hz" in modes and f"{zeta:.3f}" in modes, modes
+        assert "LQR gain" in page.inner_text(".bgt-readout")
+    else:
+        lm = _numeric_model(model.equations(), figure.config["integrals"], params)
     _compare(state, evaluate(figure.config, lm, model, params,
                              {**figure.config["referenceScenario"], **scenario}))
     context.close()
