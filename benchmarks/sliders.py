@@ -85,7 +85,8 @@ def chapter_explorers(chapter: str) -> list:
 
 def measure(ex) -> dict[str, dict[str, float]]:
     """Per slider: the median whole move, its update alone (the model: the chapter's code)
-    and its drawing + PNG, in ms, with one full savefig of the same figure (median of 3)."""
+    and its drawing + PNG, in ms, and one full savefig of the same figure (median of 3,
+    right after that slider's moves, so that both see the same machine load)."""
     user_update = ex._update
     updates: list[float] = []
 
@@ -111,17 +112,20 @@ def measure(ex) -> dict[str, dict[str, float]]:
                               "worst": 1e3 * max(moves),
                               "update": 1e3 * statistics.median(updates),
                               "draw": 1e3 * statistics.median(drawing)}
+        # side by side: full saves of the same figure right after this slider's moves
+        per_slider[p.name]["savefig"] = 1e3 * statistics.median(_savefig_times(ex))
         ex.update_now(**{p.name: p.default})
     ex._update = user_update
+    return per_slider
+
+
+def _savefig_times(ex, count: int = 3) -> list[float]:
     saves = []
-    for _ in range(3):
+    for _ in range(count):
         t = time.perf_counter()
         ex.fig.savefig(io.BytesIO(), format="png", dpi=ex.fig.dpi)
         saves.append(time.perf_counter() - t)
-    savefig = 1e3 * statistics.median(saves)
-    for r in per_slider.values():
-        r["savefig"] = savefig
-    return per_slider
+    return saves
 
 
 def live_chapters() -> list[str]:

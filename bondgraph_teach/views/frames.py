@@ -135,7 +135,7 @@ class BandedPNG:
     [10, 20, 30]
     """
 
-    def __init__(self, level: int = 1, rows: int = 32) -> None:
+    def __init__(self, level: int = 1, rows: int = 16) -> None:
         self.level, self.rows = level, rows
         self.encoded_bands = 0
         self._last: Any = None  # the RGBA pixels of the last frame
