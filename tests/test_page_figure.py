@@ -104,6 +104,21 @@ def test_an_untrusted_notebook_shows_only_the_default_picture(browser, tmp_path)
 
 
 @needs_browser
+def test_the_lqr_page_untrusted_shows_only_its_default_picture(browser, tmp_path):
+    from bondgraph_teach.views.control_page_figures import lqr_page
+
+    html = lqr_page()._repr_html_()
+    body = html.split("<script>")[0].replace(" hidden", "")
+    path = tmp_path / "untrusted.html"
+    path.write_text(f"<!doctype html><html><body>{body}</body></html>")
+    context, page, _, _ = _open(browser, path)
+    assert page.is_visible(".bgt-fallback")
+    assert page.eval_on_selector(".bgt-fallback", "i => i.naturalWidth") > 400
+    assert page.inner_text(".bgt-page-live").strip() == ""
+    context.close()
+
+
+@needs_browser
 def test_without_scripts_the_default_picture_shows(browser, page_file):
     context, page, _, _ = _open(browser, page_file, scripts=False)
     assert page.is_visible(".bgt-fallback") and page.is_hidden(".bgt-page-live")

@@ -4,7 +4,8 @@ recomputes at every move, in the built book and in JupyterLab, with no kernel.
 The output is one HTML block: a plain picture of the default parameters (what a reader
 sees where scripts do not run, such as a reopened untrusted notebook), and the live
 explorer that replaces it: the model function generated from the derived equations
-(:mod:`.page_code`), the kernel (``js/linear_kernel.js``), ml-matrix and uPlot, all inlined.
+(:mod:`.page_code`), the kernels (``js/linear_kernel.js``; ``js/riccati_kernel.js`` for a page
+that designs an LQR gain at every move), ml-matrix and uPlot, all inlined.
 
 >>> import bondgraph_teach as bgt
 >>> model = bgt.vehicles.quarter_car_1dof()

@@ -211,7 +211,8 @@
       if (r.kind === "riccati") {
         if (!result.riccati) return "";
         return `${r.label} ${result.riccati.residual.toExponential(0)} ` +
-               `(${result.riccati.newtonSteps} Newton steps)`;
+               `(${result.riccati.newtonSteps} Newton ` +
+               `step${result.riccati.newtonSteps === 1 ? "" : "s"})`;
       }
       return "";
     }).join(";  ");
