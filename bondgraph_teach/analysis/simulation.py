@@ -212,17 +212,26 @@ def _input_functions(model: CompiledEquations, inputs: dict | None) -> list[Call
     return functions
 
 
+class _Constant:
+    """A constant input as a function of time (``simulate`` reads ``value`` once)."""
+
+    def __init__(self, value: float) -> None:
+        self.value = value
+
+    def __call__(self, t: float) -> float:
+        return self.value
+
+
 def _as_function(value: Any, name: str) -> Callable[[float], float]:
     if callable(value):
         return value
-    constant = as_number(value, name, label=f"input {name}", where="simulate")
-    return lambda t: constant
+    return _Constant(as_number(value, name, label=f"input {name}", where="simulate"))
 
 
 def _derivative_of(value: Any, name: str) -> Callable[[float], float]:
     """d(input)/dt: zero for a constant, else a central difference of the callable."""
     if not callable(value):
-        return lambda t: 0.0
+        return _Constant(0.0)
 
     def rate(t: float) -> float:
         h = 1e-6 * max(1.0, abs(t))
@@ -297,8 +306,12 @@ def simulate(
     (t0, t1), grid = _check_span(t_span, t_eval)
     reached = [t0]
 
+    # constant inputs (the usual case) are read once, not called at every evaluation
+    fixed = ([float(f.value) for f in functions]
+             if all(isinstance(f, _Constant) for f in functions) else None)
+
     def input_values(t: float) -> list[float]:
-        return [float(f(t)) for f in functions]
+        return fixed if fixed is not None else [float(f(t)) for f in functions]
 
     fast = _ScalarPath(model, t0, x_start, input_values(t0), p)
 
