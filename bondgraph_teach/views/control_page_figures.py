@@ -16,8 +16,10 @@ passive cars.
 >>> [s["name"] for s in fig.config["sliders"]]
 ['c_sky', 'c_gnd', 'cs']
 >>> car = lqr_weights_car()
->>> bool(car.linear().eigenvalues().real.max() < 0), car.gain().shape, bool(car.gain(lqr_on=0).any())
-(True, (1, 4), False)
+>>> bool(car.linear().eigenvalues().real.max() < 0), car.gain().shape
+(True, (1, 4))
+>>> bool(car.gain(lqr_on=0).any())      # switched off: the passive car
+False
 """
 
 from __future__ import annotations
