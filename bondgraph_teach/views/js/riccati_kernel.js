@@ -24,9 +24,11 @@
  * "conserved directions", the full car's anti-roll bars) are not handled here: the page
  * uses it on the quarter car, which has none.
  * Measured (Node 20, warm, 4-state active quarter car, mean of 2000 designs after 200 to
- * warm up; tests/js/run_riccati.js time): 0.076 ms per design, K equal to python-control's
- * to 2e-14, residual below 3e-16, 1 or 2 Newton steps after the Hamiltonian start;
- * a small part of a page update (frequency sweeps, bump, Lyapunov RMS).
+ * warm up; tests/js/run_riccati.js time): 0.08-0.11 ms per design (problem, Hamiltonian
+ * start, Newton, closed loop), against about 2 ms for the whole page update in Chromium.
+ * Over a 5 x 5 x 5 grid of the LQR page's sliders (weights and damper) K equals
+ * python-control's to 1e-13, the residual is below 3e-15, the start is always the
+ * Hamiltonian's and Newton takes 1 or 2 steps.
  * Tested against lqr_gain (python-control) to 1e-9 in tests/test_page_kernel.py (Node).
  */
 (function (root, factory) {
