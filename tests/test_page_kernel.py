@@ -325,3 +325,35 @@ def test_the_page_lqr_switched_off_is_the_passive_car():
     passive = bgt.vehicles.quarter_car_2dof().linear().eigenvalues()
     js = np.array(got["eig_re"]) + 1j * np.array(got["eig_im"])
     assert max(np.abs(js - x).min() / abs(x) for x in passive) < RTOL
+
+
+def test_the_page_lqr_design_holds_over_the_whole_slider_box():
+    """Corners and inside of the LQR page's sliders (weights and damper, 4 x 4 x 4): the
+    Hamiltonian start always works, and Newton lands on python-control's gain."""
+    import itertools
+
+    from bondgraph_teach.vehicles.control import lqr_gain, lqr_problem
+    from bondgraph_teach.views.control_page_figures import FORCE_WEIGHT, lqr_page
+
+    figure = lqr_page()
+    sliders = {s["name"]: s for s in figure.config["sliders"]}
+    plant = bgt.vehicles.quarter_car_2dof(active=True)
+    eq = plant.equations()
+    code = model_javascript(eq)
+    cases, expected = [], []
+    grids = [np.geomspace(sliders[n]["lo"], sliders[n]["hi"], 4)
+             for n in ("w_susp", "w_tyre", "cs")]
+    for w_s, w_t, cs in itertools.product(*grids):
+        params = {p.name: plant.defaults[p.name] for p in eq.parameters}
+        params.update(cs=cs, w_susp=w_s, w_tyre=w_t, lqr_on=1.0)
+        cases.append({"code": code, "params": params, "design": figure.config["design"],
+                      "W": [1.0], "rows": [0]})
+        problem = lqr_problem(plant.linear(cs=cs), {"a_body": 1.0, "susp": w_s, "tyre": w_t},
+                              FORCE_WEIGHT)
+        expected.append(lqr_gain(problem).ravel())
+    done = subprocess.run([NODE, str(RICCATI_RUNNER)], input=json.dumps(cases),
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    for got, K in zip(json.loads(done.stdout), expected, strict=True):
+        assert got["start"] == "hamiltonian" and got["residual"] < 1e-13
+        assert _relative(np.array(got["K"]), K) < RTOL
