@@ -45,6 +45,37 @@ def test_steady_state_curves_against_closed_forms(car):
                                rtol=1e-10)
 
 
+def test_gains_at_all_speeds_at_once_are_the_gains_speed_by_speed(car):
+    magic = single_track("magic")
+    v_crit = car.critical_speed(**OVERSTEER)
+    speeds = np.array([1.0, 7.5, 0.999 * v_crit, 1.001 * v_crit, 60.0])
+    for model, over in ((car, OVERSTEER), (car, {"Cr": 90e3, "u": 3.0}), (magic, {})):
+        at_once = model.steady_state_gains_at(speeds, **over)
+        for k, u in enumerate(speeds):
+            alone = model.steady_state_gains(**{**over, "u": float(u)})
+            assert list(at_once) == list(alone)
+            for name, value in alone.items():
+                assert at_once[name][k] == pytest.approx(value, rel=1e-12, abs=1e-12)
+
+
+
+def test_a_singular_speed_among_many_keeps_the_speed_by_speed_answers(car, monkeypatch):
+    # the stacked solve refuses if any matrix is singular (the critical speed, hit exactly):
+    # then each speed is solved alone, the singular one answering inf as before
+    solve = np.linalg.solve
+
+    def refuse_stacks(a, b):
+        if np.ndim(a) == 3:
+            raise np.linalg.LinAlgError("Singular matrix")
+        return solve(a, b)
+
+    monkeypatch.setattr(np.linalg, "solve", refuse_stacks)
+    speeds = [10.0, 20.0, 30.0]
+    at_once = car.steady_state_gains_at(speeds, **OVERSTEER)
+    alone = [car.steady_state_gains(**{**OVERSTEER, "u": u}) for u in speeds]
+    assert at_once["a_y"].tolist() == [g["a_y"] for g in alone]
+
+
 def test_oversteer_gain_changes_sign_through_the_critical_speed(car):
     v_crit = car.critical_speed(**OVERSTEER)
     c = H.steady_state_curves(car, [0.9 * v_crit, 1.1 * v_crit], **OVERSTEER)

@@ -86,13 +86,11 @@ def steady_state_curves(model: SingleTrackModel, speeds: Sequence[float],
     20.0
     """
     speeds = _positive_speeds(speeds)
-    rows = [model.steady_state_gains(**{**overrides, "u": float(s)}) for s in speeds]
-    r = np.array([row["r"] for row in rows])
-    return SteadyStateCurves(
-        speeds=speeds, yaw_rate_gain=r,
-        lateral_acceleration_gain=np.array([row["a_y"] for row in rows]),
-        curvature_gain=r / speeds, sideslip_gain=np.array([row["beta"] for row in rows]),
-    )
+    gains = model.steady_state_gains_at(speeds, **overrides)  # all speeds at once
+    r = gains["r"]
+    return SteadyStateCurves(speeds=speeds, yaw_rate_gain=r,
+                             lateral_acceleration_gain=gains["a_y"], curvature_gain=r / speeds,
+                             sideslip_gain=gains["beta"])
 
 
 def eigenvalues_vs_speed(model: SingleTrackModel, speeds: Sequence[float],

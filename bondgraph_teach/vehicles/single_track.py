@@ -258,6 +258,7 @@ class SingleTrackModel(VehicleModel):
     def _shared_results(self) -> Iterator[tuple[Any, Callable[[], Any]]]:
         yield from super()._shared_results()
         yield self._linearised_key(), self._linearise
+        yield ("linear matrices, entrywise", *self._equations_key()), self._entrywise
         yield self._compiled_key(), self._compile
 
     # ---- parameters ---------------------------------------------------------------------
@@ -346,6 +347,46 @@ class SingleTrackModel(VehicleModel):
                 return {name: math.inf for name in model.outputs}
         y = model.C @ x + model.D[:, 0]
         return dict(zip(model.outputs, (float(value) for value in y), strict=True))
+
+    def _entrywise(self):
+        """The entries of A, B, C, D as one lambdified list (each broadcasts over arrays)."""
+        (A, B, C, D), params, _ = self._symbolic()
+        return [M.shape for M in (A, B, C, D)], sp.lambdify(
+            params, [e for M in (A, B, C, D) for e in M], modules="numpy")
+
+    def steady_state_gains_at(self, speeds, **overrides: float) -> dict[str, np.ndarray]:
+        """:meth:`steady_state_gains` at each of ``speeds`` (m/s) at once: the matrices of
+        every speed from one call, one stacked solve (per speed where one is singular).
+
+        >>> car = single_track()
+        >>> at_once = car.steady_state_gains_at([10.0, 20.0])
+        >>> float(at_once["r"][1]) == car.steady_state_gains(u=20.0)["r"]
+        True
+        """
+        speeds = np.asarray(speeds, dtype=float).ravel()
+        if speeds.size == 0:
+            raise ParameterError(f"{self.name}: steady_state_gains_at needs at least one speed")
+        values = self.parameters(**{**overrides, "u": float(speeds[0])})
+        _, params, _ = self._symbolic()
+        shapes, entries = self.graph.derived(
+            ("linear matrices, entrywise", *self._equations_key()), self._entrywise)
+        flat = entries(*(speeds if p.name == "u" else values[p.name] for p in params))
+        stacked, start = [], 0
+        for rows, cols in shapes:
+            block = [np.broadcast_to(np.asarray(e, float), speeds.shape)
+                     for e in flat[start:start + rows * cols]]
+            stacked.append(np.stack(block, axis=-1).reshape(speeds.size, rows, cols))
+            start += rows * cols
+        A, B, C, D = stacked
+        outputs = list(self.equations().outputs)
+        with np.errstate(all="ignore"):
+            try:
+                x = -np.linalg.solve(A, B[:, :, :1])[:, :, 0]
+            except np.linalg.LinAlgError:
+                rows = [self.steady_state_gains(**{**overrides, "u": float(u)}) for u in speeds]
+                return {name: np.array([row[name] for row in rows]) for name in outputs}
+            y = np.einsum("kij,kj->ki", C, x) + D[:, :, 0]
+        return {name: y[:, j] for j, name in enumerate(outputs)}
 
     def understeer_gradient(self, **overrides: float) -> float:
         """K in rad per (m/s^2): steer beyond Ackermann, delta = L/R + K a_y, per lateral
