@@ -13,7 +13,9 @@ True
 
 from __future__ import annotations
 
+import functools
 import io
+import textwrap
 from typing import Any
 
 import numpy as np
@@ -114,7 +116,10 @@ def default_picture(config: dict, lm: LinearModel, lm_default: LinearModel,
     lines = -(-len(panels) // columns)
     width = config["width"] / 100
     fig = Figure(figsize=(width, 0.4 + 3.1 * lines), dpi=100, layout="constrained")
-    fig.suptitle(config["title"] + "\n" + readout_text(config, values, result), fontsize=11)
+    # about 12 characters of 11-pt text to the inch: longer lines are wrapped, not cut off
+    wrap = functools.partial(textwrap.fill, width=int(12 * width))
+    fig.suptitle(wrap(config["title"]) + "\n" + wrap(readout_text(config, values, result)),
+                 fontsize=11)
     for k, spec in enumerate(panels):
         ax = fig.add_subplot(lines, columns, k + 1)
         if spec["kind"] == "rms":
@@ -134,7 +139,7 @@ def default_picture(config: dict, lm: LinearModel, lm_default: LinearModel,
             ax.plot(x, result["panels"][k][j], color=COLOURS[j], lw=1.8, label=label)
             if spec["reference"][j]:
                 ax.plot(x, reference["panels"][k][j], color=COLOURS[j], lw=1, ls="--",
-                        alpha=0.6, label=f"{label}, default")
+                        alpha=0.6, label=f"{label}, {spec.get('referenceName', 'default')}")
         ax.set(xscale="log" if spec["xlog"] else "linear",
                yscale="log" if spec["ylog"] else "linear", xlim=(x[0], x[-1]),
                xlabel=spec["xlabel"], ylabel=spec["ylabel"], title=spec["title"])

@@ -7,20 +7,15 @@ Each figure is the best of ``--repeats`` runs, wall clock and CPU. BLAS runs on 
 (set before NumPy is imported): on the shared 2-core machine, OpenBLAS's threads made an
 8 x 8 triangular solve 2.8 ms instead of 0.013 ms (load average 8.6).
 
-Run: ``.venv/bin/python benchmarks/control.py``
+Run: ``.venv/bin/python benchmarks/control_design.py`` (not ``control.py``: a script of that
+name in the script's folder would be imported as python-control)
 """
 
 from __future__ import annotations
 
 import os
-import sys
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-# this file is named control.py: without this, `import control` (python-control) inside the
-# package would import this script
-sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(
-    os.path.abspath(__file__))]
-
 import argparse  # noqa: E402
 import time  # noqa: E402
 
