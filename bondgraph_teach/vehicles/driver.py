@@ -148,7 +148,10 @@ def drive(model: SingleTrackModel, driver: Callable, duration: float, *, dt: flo
     ``controller(delta_driver, signals) -> delta`` are sampled every
     ``dt`` and their steer held until the next sample (a digital controller); each sample
     interval is a classical Runge-Kutta step of the momenta and of the ground-plane
-    position X' = u cos psi - v sin psi, Y' = u sin psi + v cos psi, psi' = r.
+    position X' = u cos psi - v sin psi, Y' = u sin psi + v cos psi, psi' = r. The steps
+    run on plain floats with the equations' ``math`` code (``scalar_rhs``): the numbers of
+    the former NumPy loop (equal to the last bit when measured; tests/test_driver.py holds
+    them to 1e-12) in a third of its time.
     """
     compiled = model.compiled()
     values = model.parameters(**overrides)

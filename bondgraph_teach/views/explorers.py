@@ -4,7 +4,8 @@ JupyterLab or rendered once into nested frame stacks for the built book.
 Both lives render through :class:`BlitRenderer`: the figure is laid out once (its layout
 engine then removed, so that no save runs a layout again), drawn once without the artists a
 move changes (the background, cached), and each move restores the background, draws only the
-changed artists and encodes the pixels as a PNG of low compression. A move that changes
+changed artists and encodes the pixels as a PNG of low compression, re-encoding only the
+bands of rows whose pixels changed (:class:`~.frames.BandedPNG`). A move that changes
 anything else (axis limits, new artists) redraws the figure once and caches it again. Live
 sliders update while dragging: moves are coalesced so that no backlog forms, and a busy sign
 shows while one is pending.
