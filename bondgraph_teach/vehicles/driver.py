@@ -151,7 +151,7 @@ def drive(model: SingleTrackModel, driver: Callable, duration: float, *, dt: flo
     position X' = u cos psi - v sin psi, Y' = u sin psi + v cos psi, psi' = r. The steps
     run on plain floats with the equations' ``math`` code (``scalar_rhs``): the numbers of
     the former NumPy loop (equal to the last bit when measured; tests/test_driver.py holds
-    them to 1e-12) in a third of its time.
+    them to 1e-12) in about a fifth of its time.
     """
     compiled = model.compiled()
     values = model.parameters(**overrides)
@@ -161,31 +161,34 @@ def drive(model: SingleTrackModel, driver: Callable, duration: float, *, dt: flo
     t = np.arange(steps + 1) * dt
     momenta, outputs = _scalar_laws(compiled, p)
 
-    def rates(state: list[float], steer: float) -> list[float]:
-        pv, pr, _, _, psi = state
-        dpv, dpr = momenta(pv, pr, steer)
+    def rates(pv: float, pr: float, psi: float, steer: float) -> tuple[float, ...]:
+        dpv, dpr = momenta(pv, pr, steer)  # X and Y do not enter the rates
         v, r = pv / m, pr / iz
         cos, sin = math.cos(psi), math.sin(psi)
-        return [dpv, dpr, u * cos - v * sin, u * sin + v * cos, r]
+        return dpv, dpr, u * cos - v * sin, u * sin + v * cos, r
 
-    # plain floats, not arrays of five: the same arithmetic in the same order as
-    # x + dt / 2 * k1 on arrays, without NumPy's per-operation cost on tiny arrays
+    # plain floats, written out for the five states: the arithmetic of x + dt / 2 * k1 on
+    # arrays, in the same order, without NumPy's cost per operation on tiny arrays
     half, sixth = dt / 2, dt / 6
-    x = [0.0, 0.0, 0.0, float(y0), 0.0]
+    x = (0.0, 0.0, 0.0, float(y0), 0.0)
     rows, delta, delta_driver = [x], [], []
     for tk in t[:-1].tolist():
-        d_driver = float(driver(tk, x[2], x[3], x[4]))
+        pv, pr, x_ground, y_ground, psi = x
+        d_driver = float(driver(tk, x_ground, y_ground, psi))
         steer = d_driver
         if controller is not None:
-            steer = float(controller(d_driver, outputs(x[0], x[1], steer)))
+            steer = float(controller(d_driver, outputs(pv, pr, steer)))
         delta_driver.append(d_driver)
         delta.append(steer)
-        k1 = rates(x, steer)
-        k2 = rates([a + half * b for a, b in zip(x, k1, strict=True)], steer)
-        k3 = rates([a + half * b for a, b in zip(x, k2, strict=True)], steer)
-        k4 = rates([a + dt * b for a, b in zip(x, k3, strict=True)], steer)
-        x = [a + sixth * (b + 2 * c + 2 * d + e)
-             for a, b, c, d, e in zip(x, k1, k2, k3, k4, strict=True)]
+        k1 = rates(pv, pr, psi, steer)
+        k2 = rates(pv + half * k1[0], pr + half * k1[1], psi + half * k1[4], steer)
+        k3 = rates(pv + half * k2[0], pr + half * k2[1], psi + half * k2[4], steer)
+        k4 = rates(pv + dt * k3[0], pr + dt * k3[1], psi + dt * k3[4], steer)
+        x = (pv + sixth * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]),
+             pr + sixth * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]),
+             x_ground + sixth * (k1[2] + 2 * k2[2] + 2 * k3[2] + k4[2]),
+             y_ground + sixth * (k1[3] + 2 * k2[3] + 2 * k3[3] + k4[3]),
+             psi + sixth * (k1[4] + 2 * k2[4] + 2 * k3[4] + k4[4]))
         rows.append(x)
     X = np.array(rows)
     delta_a = np.array(delta + delta[-1:]) if delta else np.zeros(1)
