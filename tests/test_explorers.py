@@ -315,11 +315,3 @@ def test_the_banded_png_is_the_canvas_pixel_for_pixel_and_re_encodes_only_change
     assert np.array_equal(np.asarray(Image.open(io.BytesIO(fresh.encode(noise)))),
                           noise[..., :3])
     assert fresh.encoded_bands == 5
-    # the two halves on two threads make the very bytes of one thread
-    tall = rng.integers(0, 256, (300, 40, 4)).astype(np.uint8)
-    tall[100:, :, :3] = 255
-    serial, paired = BandedPNG(rows=16, threads=1), BandedPNG(rows=16, threads=2)
-    for _ in range(2):
-        assert serial.encode(tall) == paired.encode(tall)
-        tall[250, 3, 0] = 7
-    assert serial.encoded_bands == paired.encoded_bands == 19 + 1

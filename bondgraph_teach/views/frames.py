@@ -7,7 +7,6 @@ live explorers' frames, which re-encodes only the bands of rows a move changed.
 from __future__ import annotations
 
 import html
-import os
 import struct
 import zlib
 from collections.abc import Sequence
@@ -110,18 +109,6 @@ def image_stack(
     return FrameStack(children, links, pngs[start], f"{description} {labels[start]}")
 
 
-_POOL: list = []
-
-
-def _pool() -> Any:
-    """Two worker threads for :class:`BandedPNG`, made on first use."""
-    if not _POOL:
-        from concurrent.futures import ThreadPoolExecutor
-
-        _POOL.append(ThreadPoolExecutor(2, thread_name_prefix="bgt-png"))
-    return _POOL[0]
-
-
 def _adler32_combine(first: int, second: int, second_length: int) -> int:
     """The Adler-32 of two byte strings one after the other, from theirs (zlib's own
     ``adler32_combine``, which Python's zlib does not expose)."""
@@ -148,9 +135,8 @@ class BandedPNG:
     [10, 20, 30]
     """
 
-    def __init__(self, level: int = 1, rows: int = 16, threads: int | None = None) -> None:
+    def __init__(self, level: int = 1, rows: int = 16) -> None:
         self.level, self.rows = level, rows
-        self.threads = threads if threads is not None else min(2, os.cpu_count() or 1)
         self.encoded_bands = 0
         self._last: Any = None  # the RGBA pixels of the last frame
         self._bands: list[tuple[bytes, int, int]] = []  # deflated bytes, Adler-32, length
@@ -185,23 +171,15 @@ class BandedPNG:
         return encoded
 
     def encode(self, rgba: Any) -> bytes:
-        """The PNG of ``rgba`` (height x width x 4 uint8; the alpha channel is dropped).
-
-        Comparing, converting and deflating release the GIL: with ``threads`` = 2 the two
-        halves of the image are done at once (the elements explorer's frames: 14 -> 12 ms
-        median on two cores that other work kept busy; more on idle ones)."""
+        """The PNG of ``rgba`` (height x width x 4 uint8; the alpha channel is dropped)."""
         import numpy as np
 
         height, width = rgba.shape[:2]
         count = -(-height // self.rows)
         if self._last is None or self._last.shape != rgba.shape:
             self._last, self._bands = np.empty_like(rgba), [None] * count
-        if self.threads > 1 and height >= 8 * self.rows:
-            half = count // 2
-            done = _pool().map(self._refresh, (rgba, rgba), (range(half), range(half, count)))
-            self.encoded_bands += sum(done)
-        else:
-            self.encoded_bands += self._refresh(rgba, range(count))
+        # (the two halves on two threads, tried: no faster a whole move on this machine)
+        self.encoded_bands += self._refresh(rgba, range(count))
         checksum = 1
         for band in self._bands:
             checksum = _adler32_combine(checksum, band[1], band[2])
