@@ -100,8 +100,6 @@ def measure(names: list[str] | None = None) -> dict[str, dict[str, float]]:
                     out[name]["worst"] = max(latency)
                     out[name]["compute"] = statistics.median(compute)
                     out[name]["target"] = TARGET_MS.get(name, 10.0)
-                    out[name]["median"] = out[name]["unlimited"]  # the judged number
-                    out[name]["drawn"] = out[name]["display"]
             browser.close()
     return out
 

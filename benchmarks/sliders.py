@@ -32,8 +32,9 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 os.environ["BONDGRAPH_TEACH_STATIC"] = "0"
 HERE = Path(__file__).resolve().parent
-# benchmarks/control.py would shadow python-control in the chapters' code (the active
-# suspension's lqr then failed): the script's own folder is not on the import path
+# the chapters' code runs here: none of the benchmark scripts may stand in for a module it
+# imports (a benchmarks/control.py once shadowed python-control), so the folder is not on the
+# import path
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != HERE]
 
 import matplotlib  # noqa: E402
@@ -145,11 +146,12 @@ def main(argv: list[str] | None = None) -> int:
         finally:
             sys.path.remove(str(HERE))
 
-        print(f"\npage-computed figures: {'figure':20s} {'to frame':>9s} {'redrawn':>8s} "
-              f"{'compute':>8s} {'budget':>7s} {'ratio':>6s}")
+        print(f"\npage-computed figures, key press to painted frame: {'figure':20s} "
+              f"{'60 Hz':>8s} {'unlimited':>10s} {'compute':>8s} {'budget':>7s} {'ratio':>6s}")
         for name, r in page_measure().items():
-            print(f"{'':23s}{name:20s} {r['median']:7.1f}ms {r['drawn']:6.1f}ms "
-                  f"{r['compute']:6.1f}ms {r['target']:5.0f}ms {r['median'] / r['target']:6.2f}")
+            print(f"{'':51s}{name:20s} {r['display']:6.1f}ms {r['unlimited']:8.1f}ms "
+                  f"{r['compute']:6.1f}ms {r['target']:5.0f}ms "
+                  f"{r['unlimited'] / r['target']:6.2f}")
     print(f"\nlive Python explorers, each slider: {'chapter / explorer / slider':36s} "
           f"{'move':>8s} {'worst':>8s} {'update':>8s} {'draw+png':>8s} {'savefig':>8s} "
           f"{'ratio':>6s} (budget 0.33) {'draw/savefig':>12s}  blits/full draws")
