@@ -42,7 +42,8 @@ pytest.importorskip("jupyterlab_myst", reason="jupyterlab-myst is not installed"
 @pytest.fixture(scope="module")
 def served() -> Iterator[tuple[str, Path]]:
     SHOTS.mkdir(parents=True, exist_ok=True)
-    with lab.jupyterlab([ROOT / "book" / f"{name}.ipynb" for name in CHAPTERS]) as session:
+    names = CHAPTERS + [n for n in PAGE_FIGURES if n not in CHAPTERS]
+    with lab.jupyterlab([ROOT / "book" / f"{name}.ipynb" for name in names]) as session:
         yield session
 
 
@@ -102,7 +103,9 @@ def test_chapter_reads_runs_and_reopens(server: str, page, chapter: str) -> None
     assert shown_images(page) >= figures
 
 
-PAGE_FIGURE = "quarter-car-2dof"  # a ride chapter: its explorer is computed in the page
+# a ride chapter, whose explorer is computed in the page, and the active suspension, whose LQR
+# page figure solves a Riccati equation in the page at every move
+PAGE_FIGURES = ["quarter-car-2dof", "active-suspension"]
 
 
 def _page_figure_state(page) -> dict:
@@ -120,10 +123,11 @@ def _page_figure_state(page) -> dict:
     }}""")
 
 
-def test_a_ride_chapter_page_figure_is_live_after_run_all_and_a_picture_when_untrusted(
-        served, page) -> None:
+@pytest.mark.parametrize("chapter", PAGE_FIGURES)
+def test_a_page_figure_is_live_after_run_all_and_a_picture_when_untrusted(
+        served, page, chapter: str) -> None:
     url, folder = served
-    lab.open_notebook(page, url.format(name=f"{PAGE_FIGURE}.ipynb"))
+    lab.open_notebook(page, url.format(name=f"{chapter}.ipynb"))
     state = lab.run_all(page)
     assert not state["errors"], state["errors"]
     page.locator(f"{lab.current_notebook(page)} .bgt-page").first.scroll_into_view_if_needed()
@@ -133,20 +137,20 @@ def test_a_ride_chapter_page_figure_is_live_after_run_all_and_a_picture_when_unt
     slider.fill("5")  # a move: the page recomputes the model and redraws
     after = _page_figure_state(page)
     assert after["updates"] == before["updates"] + 1 and after["picture"] != before["picture"]
-    page.screenshot(path=str(SHOTS / f"{PAGE_FIGURE}-page-figure.png"))
+    page.screenshot(path=str(SHOTS / f"{chapter}-page-figure.png"))
     lab.save_and_close(page)
     # a copy whose content differs from what this server signed: an untrusted notebook, as
     # one downloaded or reopened elsewhere; its scripts do not run, the picture shows
     import json
 
-    saved = json.loads((folder / f"{PAGE_FIGURE}.ipynb").read_text())
+    saved = json.loads((folder / f"{chapter}.ipynb").read_text())
     saved["metadata"]["bgt_copy"] = True
-    (folder / "untrusted-copy.ipynb").write_text(json.dumps(saved))
-    lab.open_notebook(page, url.format(name="untrusted-copy.ipynb"))
+    (folder / f"untrusted-{chapter}.ipynb").write_text(json.dumps(saved))
+    lab.open_notebook(page, url.format(name=f"untrusted-{chapter}.ipynb"))
     page.wait_for_timeout(2000)
     page.locator(f"{lab.current_notebook(page)} .bgt-page").first.scroll_into_view_if_needed()
     reopened = _page_figure_state(page)
-    page.screenshot(path=str(SHOTS / f"{PAGE_FIGURE}-untrusted.png"))
+    page.screenshot(path=str(SHOTS / f"{chapter}-untrusted.png"))
     # the sanitizer of an untrusted notebook drops `hidden`: the live part must be empty
     assert reopened and reopened["fallbackShown"] and reopened["updates"] == 0, reopened
     assert reopened["sliders"] == 0 and reopened["liveText"] == "", reopened
