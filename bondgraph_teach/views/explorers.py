@@ -127,6 +127,15 @@ class BlitRenderer:
             found += ax.get_children()
         return found
 
+    def _covering_legends(self) -> list[Any]:
+        """The unchanged legends of the axes whose artists were just drawn again: in the full
+        draw they lie over the curves, so they are drawn over the new curves too (else a
+        curve crosses its own legend)."""
+        moved = {id(a.axes) for a in self.animated if getattr(a, "axes", None) is not None}
+        animated = {id(a) for a in self.animated}
+        return [ax.legend_ for ax in self.fig.axes if id(ax) in moved
+                and ax.legend_ is not None and id(ax.legend_) not in animated]
+
     def _limits(self) -> list:
         return [(tuple(ax.viewLim.bounds), ax.get_xscale(), ax.get_yscale())
                 for ax in self.fig.axes]
@@ -169,6 +178,8 @@ class BlitRenderer:
             self.full_draws += 1
         for a in sorted(self.animated, key=lambda a: a.get_zorder()):
             self.fig.draw_artist(a)
+        for legend in self._covering_legends():
+            self.fig.draw_artist(legend)
         for a in artists:  # what a later move changes is then exactly what is stale
             _settle(a)
         return self.png()
