@@ -37,6 +37,11 @@ from ..vehicles.ride_random import road_layout
 from .page_figure import PageFigure, Slider, page_explorer, panel
 from .ride_page_figures import FREQS, GRAVITY, T, _bump, around
 
+#: the bump of the time panels, crossed at the road's speed (20 m/s): 5 cm over 5 m keeps the
+#: passive car's wheel on the road (70 % of its static load at the least); over 2 m it took
+#: off (-159 %), and the warning showed at every setting
+BUMP_HEIGHT, BUMP_LENGTH = 0.05, 5.0
+
 __all__ = ["LQRWeightsCar", "lqr_page", "lqr_weights_car", "skyhook_page"]
 
 #: the chapter's LQR design: body acceleration weight 1, travel 1e3, tyre 1e4 (s^-4), force 1e-8
@@ -58,7 +63,7 @@ def skyhook_page(speed: float = 20.0, road_class: str = "C") -> PageFigure:
                        start=1500.0),
                 around(model, "cs", 6.0, "passive damper c_s")],
         _panels(reference),
-        t=T, bump=_bump(1, height=0.05, length=2.0), speed=speed,
+        t=T, bump=_bump(1, height=BUMP_HEIGHT, length=BUMP_LENGTH), speed=speed,
         road={"layout": road_layout(model), "road_class": road_class},
         signals={"a_body": "a_body", "Ft": "Ft"},
         readouts=_readouts(),
@@ -70,7 +75,8 @@ def _panels(reference: str) -> list[dict]:
     return [panel("frequency", ["v_body", "v_wheel"], ["body", "wheel"], "|z / z_road| (ratio)",
                   "transmissibility", freqs=FREQS, referenceName="passive"),
             panel("time", ["a_body"], ["body"], "acceleration (m/s²)",
-                  "body acceleration over a 5 cm bump", referenceName="passive"),
+                  f"body acceleration over a {100 * BUMP_HEIGHT:g} cm, {BUMP_LENGTH:g} m bump",
+                  referenceName="passive"),
             panel("rms", ["a_body", "susp", "tyre"],
                   ["body acceleration", "suspension travel", "tyre deflection"], "",
                   "RMS on the random road", units=["m/s²", "mm", "mm"],
@@ -159,7 +165,7 @@ def lqr_page(speed: float = 20.0, road_class: str = "C", decades: float = 2.0) -
                 Slider("w_tyre", w_t / span, w_t * span, label="tyre weight w_t"),
                 around(model, "cs", 6.0, "passive damper c_s")],
         _panels(reference),
-        t=T, bump=_bump(1, height=0.05, length=2.0), speed=speed,
+        t=T, bump=_bump(1, height=BUMP_HEIGHT, length=BUMP_LENGTH), speed=speed,
         road={"layout": road_layout(hooked_quarter_car()), "road_class": road_class},
         signals={"a_body": "a_body", "Ft": "Ft"},
         readouts=[*_readouts(),
