@@ -75,6 +75,53 @@ def test_every_slider_move_redraws_the_figure_offline(browser, page_file):
     context.close()
 
 
+LINE_POINTS = """() => {
+  const xs = Array.from({length: 801}, (_, i) => i * 0.5);
+  const ys = xs.map((x) => x < 40 ? 0 : 60 * Math.exp(-(x - 40) / 90) * Math.sin((x - 40) / 7));
+  ys[500] = null;  // a gap: the line stops and starts again
+  const u = {data: [xs, ys], series: [{}, {scale: "y"}],
+             valToPos: (v, scale, canvas) => scale === "x" ? 10 + v : 150 - v};
+  const kept = [], moveTo = Path2D.prototype.moveTo, lineTo = Path2D.prototype.lineTo;
+  Path2D.prototype.moveTo = function (x, y) { kept.push([x, y, 1]); moveTo.call(this, x, y); };
+  Path2D.prototype.lineTo = function (x, y) { kept.push([x, y, 0]); lineTo.call(this, x, y); };
+  try { BgtVisibleLine(u, 1, 0, xs.length - 1); }
+  finally { Path2D.prototype.moveTo = moveTo; Path2D.prototype.lineTo = lineTo; }
+  return [kept, xs.map((x, i) => ys[i] === null ? null
+                                                 : [Math.round(10 + x), Math.round(150 - ys[i])])];
+}"""
+
+
+@needs_browser
+def test_a_line_leaves_out_only_points_within_a_third_of_a_pixel_of_it(browser, page_file):
+    context, page, _, _ = _open(browser, page_file)
+    kept, pixels = page.evaluate(LINE_POINTS)
+    context.close()
+    runs: list[list[tuple[float, float]]] = []
+    for x, y, starts in kept:
+        if starts:
+            runs.append([])
+        runs[-1].append((x, y))
+    assert len(runs) == 2  # the gap splits the line
+    drawn = [p for p in pixels if p is not None]
+    assert len(kept) < 0.5 * len(drawn), (len(kept), len(drawn))
+    assert tuple(drawn[0]) == runs[0][0] and tuple(drawn[-1]) == runs[1][-1]
+
+    def distance(x: float, y: float) -> float:
+        """Vertical distance from (x, y) to the nearest kept segment over x."""
+        best = np.inf
+        for run in runs:
+            for (x0, y0), (x1, y1) in zip(run, run[1:], strict=False):
+                if x0 == x1 == x:
+                    best = min(best, 0.0 if min(y0, y1) <= y <= max(y0, y1)
+                               else min(abs(y - y0), abs(y - y1)))
+                elif x0 <= x <= x1 and x0 < x1:
+                    best = min(best, abs(y - (y0 + (y1 - y0) * (x - x0) / (x1 - x0))))
+        return best
+
+    worst = max(distance(x, y) for x, y in drawn)
+    assert worst <= 0.35 + 1e-9, worst
+
+
 @needs_browser
 def test_the_readout_and_the_modes_table_match_the_package(browser, page_file):
     context, page, _, _ = _open(browser, page_file)
