@@ -135,26 +135,18 @@ def test_the_readout_and_the_modes_table_match_the_package(browser, page_file):
     context.close()
 
 
-@needs_browser
-def test_an_untrusted_notebook_shows_only_the_default_picture(browser, tmp_path):
-    # JupyterLab's sanitizer removes scripts and the `hidden` attribute: nothing of the live
-    # part may show then
-    html = _explorer()._repr_html_()
-    body = html.split("<script>")[0].replace(" hidden", "")
-    path = tmp_path / "untrusted.html"
-    path.write_text(f"<!doctype html><html><body>{body}</body></html>")
-    context, page, _, _ = _open(browser, path)
-    assert page.is_visible(".bgt-fallback")
-    assert page.inner_text(".bgt-page-live").strip() == ""
-    assert not page.query_selector_all("input[type=range]")
-    context.close()
-
-
-@needs_browser
-def test_the_lqr_page_untrusted_shows_only_its_default_picture(browser, tmp_path):
+def _lqr_page():
     from bondgraph_teach.views.control_page_figures import lqr_page
 
-    html = lqr_page()._repr_html_()
+    return lqr_page()
+
+
+@needs_browser
+@pytest.mark.parametrize("figure", [_explorer, _lqr_page], ids=["quarter car", "LQR"])
+def test_an_untrusted_notebook_shows_only_the_default_picture(browser, tmp_path, figure):
+    # JupyterLab's sanitizer removes scripts and the `hidden` attribute: nothing of the live
+    # part may show then
+    html = figure()._repr_html_()
     body = html.split("<script>")[0].replace(" hidden", "")
     path = tmp_path / "untrusted.html"
     path.write_text(f"<!doctype html><html><body>{body}</body></html>")
@@ -162,6 +154,7 @@ def test_the_lqr_page_untrusted_shows_only_its_default_picture(browser, tmp_path
     assert page.is_visible(".bgt-fallback")
     assert page.eval_on_selector(".bgt-fallback", "i => i.naturalWidth") > 400
     assert page.inner_text(".bgt-page-live").strip() == ""
+    assert not page.query_selector_all("input[type=range]")
     context.close()
 
 

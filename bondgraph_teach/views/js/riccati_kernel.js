@@ -160,24 +160,20 @@
     const { n, m, q } = model;
     const rest = [];
     for (let j = 0; j < m; j++) if (!actuators.includes(j)) rest.push(j);
-    const A = model.A.slice(), C = model.C.slice();
-    const B = new Array(n * rest.length), D = new Array(q * rest.length);
-    for (let i = 0; i < n; i++) {
-      for (let j = 0; j < n; j++) {
-        let s = 0;
-        actuators.forEach((c, a) => { s += model.B[i * m + c] * K.get(a, j); });
-        A[i * n + j] -= s;
+    // A - B_a K and C - D_a K; the other input columns of B and D stay as they are
+    const close = (M, N, rows) => {
+      const closed = M.slice(), kept = new Array(rows * rest.length);
+      for (let i = 0; i < rows; i++) {
+        for (let j = 0; j < n; j++) {
+          let s = 0;
+          actuators.forEach((c, a) => { s += N[i * m + c] * K.get(a, j); });
+          closed[i * n + j] -= s;
+        }
+        rest.forEach((c, j) => { kept[i * rest.length + j] = N[i * m + c]; });
       }
-      rest.forEach((c, j) => { B[i * rest.length + j] = model.B[i * m + c]; });
-    }
-    for (let i = 0; i < q; i++) {
-      for (let j = 0; j < n; j++) {
-        let s = 0;
-        actuators.forEach((c, a) => { s += model.D[i * m + c] * K.get(a, j); });
-        C[i * n + j] -= s;
-      }
-      rest.forEach((c, j) => { D[i * rest.length + j] = model.D[i * m + c]; });
-    }
+      return [closed, kept];
+    };
+    const [A, B] = close(model.A, model.B, n), [C, D] = close(model.C, model.D, q);
     return { n, m: rest.length, q, A, B, C, D };
   }
 
