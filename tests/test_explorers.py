@@ -315,3 +315,38 @@ def test_the_banded_png_is_the_canvas_pixel_for_pixel_and_re_encodes_only_change
     assert np.array_equal(np.asarray(Image.open(io.BytesIO(fresh.encode(noise)))),
                           noise[..., :3])
     assert fresh.encoded_bands == 5
+
+
+@pytest.mark.parametrize("crosses", [True, False], ids=["line crosses legend", "clear of it"])
+def test_a_blitted_frame_keeps_the_legend_over_the_curves(crosses):
+    """After a blit the legend looks as in a full draw of the same state: a legend a curve
+    crosses is drawn over the curve again (a curve drawn over its legend once showed
+    through); a legend no curve reaches is left in place. Inside the legend's frame the
+    pixels are the full draw's; its anti-aliased edge, drawn twice, may differ by a shade."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from bondgraph_teach.views.explorers import BlitRenderer
+
+    x = np.linspace(0.0, 1.0, 200)
+    fig, ax = plt.subplots(figsize=(4, 3), layout="constrained")
+    (line,) = ax.plot(x, 0 * x, lw=3, label="a curve")
+    ax.set(ylim=(-1, 1))
+    legend = ax.legend(loc="upper left", framealpha=1)
+    renderer = BlitRenderer(fig, scale=1.0)
+    line.set_ydata(0.1 * x)
+    renderer.render()
+    line.set_ydata(0.9 - 0 * x if crosses else -0.5 + 0 * x)  # through the legend, or not
+    renderer.render()
+    assert renderer.blits >= 1
+    assert (legend in renderer._covering_legends()) == crosses
+    blitted = np.asarray(fig.canvas.buffer_rgba()).astype(int)
+    for artist in renderer.animated:  # a full draw leaves animated artists out
+        artist.set_animated(False)
+    FigureCanvasAgg(fig).draw()
+    full = np.asarray(fig.canvas.buffer_rgba()).astype(int)
+    box, height = legend.get_window_extent(), full.shape[0]
+    rows = slice(int(height - box.y1) + 4, int(height - box.y0) - 4)
+    columns = slice(int(box.x0) + 4, int(box.x1) - 4)
+    assert np.array_equal(blitted[rows, columns], full[rows, columns])
+    assert np.abs(blitted - full).max() <= 96 and np.mean(blitted != full) < 0.002
+    plt.close(fig)

@@ -79,6 +79,18 @@ def _settle(artist: Any) -> None:
         part.stale = False
 
 
+def _reaches(artist: Any, box: Any) -> bool:
+    """Does ``artist`` (drawn in display coordinates) touch the display box ``box``? Lines
+    and patches by their path, anything else by its bounding box."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    if isinstance(artist, (Line2D, Patch)):
+        path = artist.get_transform().transform_path(artist.get_path())
+        return bool(path.intersects_bbox(box, filled=isinstance(artist, Patch)))
+    return bool(artist.get_window_extent().overlaps(box))
+
+
 class BlitRenderer:
     """Renders one figure fast and repeatedly: one layout, a cached background, the changed
     artists drawn over it, a PNG of compression ``level`` (see the module docstring), drawn
@@ -128,13 +140,20 @@ class BlitRenderer:
         return found
 
     def _covering_legends(self) -> list[Any]:
-        """The unchanged legends of the axes whose artists were just drawn again: in the full
-        draw they lie over the curves, so they are drawn over the new curves too (else a
-        curve crosses its own legend)."""
-        moved = {id(a.axes) for a in self.animated if getattr(a, "axes", None) is not None}
+        """The unchanged legends that a redrawn artist crosses: in a full draw they lie over
+        the curves, so they are drawn over the new ones too (else a curve crosses its own
+        legend). A legend no redrawn artist reaches is left alone: drawing one again costs
+        about 0.1 ms per glyph (9 ms for which-parts-matter's, a third of its move)."""
         animated = {id(a) for a in self.animated}
-        return [ax.legend_ for ax in self.fig.axes if id(ax) in moved
-                and ax.legend_ is not None and id(ax.legend_) not in animated]
+        covering = []
+        for ax in self.fig.axes:
+            legend = ax.legend_
+            if legend is None or id(legend) in animated:
+                continue
+            box = legend.get_window_extent()
+            if any(getattr(a, "axes", None) is ax and _reaches(a, box) for a in self.animated):
+                covering.append(legend)
+        return covering
 
     def _limits(self) -> list:
         return [(tuple(ax.viewLim.bounds), ax.get_xscale(), ax.get_yscale())
