@@ -83,6 +83,27 @@ class CompiledEquations:
     scalar_jacobian: Callable | None = None
     scalar_outputs: Callable | None = None
 
+    def sample(self, which: str, t: float, x: Sequence[float], u: Sequence[float],
+               p: Sequence[float]) -> list[float]:
+        """One sample of ``which`` ("rhs" or "outputs") as floats: the ``math`` code, or
+        the NumPy function where ``math`` raises (an overflow, a domain error).
+
+        >>> x, k = sp.symbols("x k", real=True)
+        >>> from types import SimpleNamespace
+        >>> c = compile_equations(SimpleNamespace(states=[x], inputs=[], parameters=[k],
+        ...                                       rhs=sp.Matrix([-k * x**3]), outputs={}))
+        >>> c.sample("rhs", 0.0, [2.0], [], [0.5]), c.sample("rhs", 0.0, [1e200], [], [1.0])
+        ([-4.0], [-inf])
+        """
+        fast = getattr(self, f"scalar_{which}")
+        if fast is not None:
+            try:
+                return fast(t, x, u, p)
+            except (ArithmeticError, ValueError):
+                pass
+        with np.errstate(all="ignore"):
+            return [float(v) for v in getattr(self, which)(t, np.asarray(x, float), u, p)]
+
     def __repr__(self) -> str:
         return (
             f"CompiledEquations(states {list(self.states)}, inputs {list(self.inputs)}, "

@@ -203,31 +203,16 @@ def drive(model: SingleTrackModel, driver: Callable, duration: float, *, dt: flo
 
 def _scalar_laws(compiled, p: list[float]) -> tuple[Callable, Callable]:
     """``momenta(p_v, p_r, delta) -> (dp_v, dp_r)`` and ``outputs(p_v, p_r, delta) -> dict``
-    for one sample: the compiled equations' plain-``math`` functions where they evaluate,
-    the NumPy ones where ``math`` raises (an overflow, a domain error)."""
+    for one sample, through :meth:`~bondgraph_teach.analysis.simulation.CompiledEquations.sample`
+    (plain ``math`` code, NumPy where it raises)."""
     names = compiled.output_names
-    fast_rhs, fast_out = compiled.scalar_rhs, compiled.scalar_outputs
 
     def momenta(pv: float, pr: float, steer: float) -> list[float]:
-        if fast_rhs is not None:
-            try:
-                return fast_rhs(0.0, (pv, pr), (steer,), p)
-            except (ArithmeticError, ValueError):
-                pass
-        with np.errstate(all="ignore"):
-            return [float(r) for r in compiled.rhs(0.0, np.array([pv, pr]), [steer], p)]
+        return compiled.sample("rhs", 0.0, (pv, pr), (steer,), p)
 
     def outputs(pv: float, pr: float, steer: float) -> dict[str, float]:
-        values = None
-        if fast_out is not None:
-            try:
-                values = fast_out(0.0, (pv, pr), (steer,), p)
-            except (ArithmeticError, ValueError):
-                values = None
-        if values is None:
-            with np.errstate(all="ignore"):
-                values = compiled.outputs(0.0, np.array([pv, pr]), [steer], p)
-        return dict(zip(names, values, strict=True))
+        return dict(zip(names, compiled.sample("outputs", 0.0, (pv, pr), (steer,), p),
+                        strict=True))
 
     return momenta, outputs
 
