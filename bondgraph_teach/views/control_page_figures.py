@@ -25,6 +25,7 @@ False
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
+from typing import Any
 
 import numpy as np
 
@@ -105,17 +106,20 @@ class LQRWeightsCar(ClosedLoopVehicle):
         """The output weights of the design at ``values``."""
         return {"a_body": 1.0, **{y: values[w] for w, y in self.weight_outputs.items()}}
 
-    def gain(self, **overrides: float) -> np.ndarray:
+    def _design(self, overrides: dict) -> tuple[Any, np.ndarray]:
+        """The plant's linear model at these parameters and the gain designed on it."""
         values = self.parameters(**overrides)
         lm = self.plant.linear(**{k: v for k, v in values.items() if k in self.plant.defaults})
         if not values[SWITCH]:
-            return np.zeros((len(actuators(self.plant)), lm.n_states))
-        return lqr_gain(lqr_problem(lm, self.weights(values), self.force_weight))
+            return lm, np.zeros((len(actuators(self.plant)), lm.n_states))
+        return lm, lqr_gain(lqr_problem(lm, self.weights(values), self.force_weight))
+
+    def gain(self, **overrides: float) -> np.ndarray:
+        return self._design(overrides)[1]
 
     def linear(self, **overrides: float):
-        values = self.parameters(**overrides)
-        lm = self.plant.linear(**{k: v for k, v in values.items() if k in self.plant.defaults})
-        return close_loop(lm, actuators(self.plant), self.gain(**overrides))
+        lm, K = self._design(overrides)
+        return close_loop(lm, actuators(self.plant), K)
 
     def page_design(self) -> dict:
         """The design as :func:`~.page_figure.page_explorer` hands it to the page."""
