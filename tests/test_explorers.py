@@ -30,14 +30,19 @@ def test_the_chapters_calls_show_the_page_figure(chapter):
     assert "bgt-fallback" in html and "BgtPageExplorer" in html and "<script>" in html
 
 
-def _oscillator(title=True):
-    t = np.linspace(0.0, 10.0, 500)
-
+def _line_setup(t, ylim):
+    """A setup function: one curve over ``t`` in axes of fixed ``ylim``."""
     def setup():
         fig, ax = plt.subplots(figsize=(7, 3.2), layout="constrained")
         (line,) = ax.plot(t, np.cos(t))
-        ax.set(xlabel="t [s]", ylabel="x [m]", ylim=(-1.05, 1.05))
+        ax.set(xlabel="t [s]", ylabel="x [m]", ylim=ylim)
         return fig, (ax, line)
+    return setup
+
+
+def _oscillator(title=True):
+    t = np.linspace(0.0, 10.0, 500)
+    setup = _line_setup(t, (-1.05, 1.05))
 
     def update(handles, zeta):
         ax, line = handles
@@ -128,12 +133,7 @@ CHROMIUM = "/usr/bin/chromium"
 
 def _three_sliders():
     t = np.linspace(0.0, 10.0, 300)
-
-    def setup():
-        fig, ax = plt.subplots(figsize=(7, 3.2), layout="constrained")
-        (line,) = ax.plot(t, np.cos(t))
-        ax.set(xlabel="t [s]", ylabel="x [m]", ylim=(-3, 3))
-        return fig, (ax, line)
+    setup = _line_setup(t, (-3, 3))
 
     def update(handles, a, b, c):
         ax, line = handles
